@@ -21,14 +21,7 @@ fn main() {
         spec.mesh.element_size_m = h.parse().unwrap();
     }
     let t = Instant::now();
-    let (mesh, _) = build(
-        &spec,
-        RevolveOptions {
-            segments: spec.mesh.segments,
-            contact_arc_deg: spec.mesh.contact_arc_deg,
-        },
-    )
-    .unwrap();
+    let (mesh, _) = build(&spec, RevolveOptions::from(&spec.mesh)).unwrap();
     let m3 = mesh.mesh3d.as_ref().unwrap();
     println!(
         "mesh: {} nodes, {} cells, {} membranes, section {} nodes {} cells, {} segments, built in {:.2} s",

@@ -120,6 +120,7 @@ fn main() {
         RevolveOptions {
             segments: a.segments,
             contact_arc_deg: a.contact_arc_deg,
+            contact_segments: None,
         },
     )
     .unwrap();

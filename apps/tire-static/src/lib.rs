@@ -20,10 +20,8 @@ impl Mesher for TireMesher {
         roadgrip_tiremesh::presets::parse_spec(path, text).map_err(|e| e.to_string())
     }
     fn mesh(&self, spec: &TireSpec) -> Result<TireMesh, String> {
-        let opts = RevolveOptions {
-            segments: spec.mesh.segments,
-            contact_arc_deg: spec.mesh.contact_arc_deg,
-        };
-        build(spec, opts).map(|(m, _)| m).map_err(|e| e.to_string())
+        build(spec, RevolveOptions::from(&spec.mesh))
+            .map(|(m, _)| m)
+            .map_err(|e| e.to_string())
     }
 }

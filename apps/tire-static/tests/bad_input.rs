@@ -59,6 +59,20 @@ fn test_impossible_loads_pressure_and_mesh_densities_are_refused_before_any_work
         &["--element-size"],
     );
     refused(
+        "contact-segments",
+        &with(&["--contact-segments", "47"]),
+        &["mesh.contact_segments", "even"],
+    );
+    refused(
+        "tread-width-grid",
+        &[
+            &["calibrate"][..],
+            &with(&["--tread-width-grid", "110,-5mm"]),
+        ]
+        .concat(),
+        &["--tread-width-grid", "lengths > 0"],
+    );
+    refused(
         "e-belt",
         &with(&["--e-belt", "-1GPa"]),
         &["--e-belt", "> 0"],

@@ -124,6 +124,10 @@ pub struct MeshDensity {
     pub segments: u32,
     /// Arc around theta = 0 (the contact patch) meshed finely, degrees.
     pub contact_arc_deg: f64,
+    /// Segments in the contact arc (even, at least 2, fewer than `segments - 1`); by default
+    /// three times the uniform density (`tiremesh::revolve::section_angles`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_segments: Option<u32>,
 }
 
 impl MeshDensity {
@@ -151,6 +155,17 @@ impl MeshDensity {
                 &format!("{field}.contact_arc_deg"),
                 "must lie in (0, 360] degrees".into(),
             );
+        }
+        if let Some(n) = self.contact_segments {
+            if n < 2 || n % 2 != 0 || n + 2 > self.segments {
+                return bad(
+                    &format!("{field}.contact_segments"),
+                    format!(
+                        "must be even, at least 2 and leave at least 2 of the {} segments outside the contact arc, got {n}",
+                        self.segments
+                    ),
+                );
+            }
         }
         if self.element_size_m > section_width_m / 4.0 {
             return bad(

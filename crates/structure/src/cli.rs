@@ -6,8 +6,10 @@
 //! prints, the load-deflection chart, DIR/tire_static.vtu and DIR/summary.csv.
 //!
 //! `tire-static calibrate ...` searches the carcass-ply and belt moduli over the ranges of
-//! thesis Table 3.2 for the best match to a measured footprint (default: the thesis'
-//! calibration point, 200 kPa and 4000 N -> 160 mm x 106 mm) and writes the calibrated spec.
+//! thesis Table 3.2, and optionally the running surface's width and crown radius (the
+//! section drawing, thesis Fig. 3.2, is not in the reference), for the best match to a
+//! measured footprint (default: the thesis' calibration point, 200 kPa and 4000 N -> 160 mm x
+//! 106 mm) and writes the calibrated spec.
 //!
 //! Building a mesh from a spec or preset needs the mesher, another stage; the binaries hand
 //! it in through [`Mesher`], and without one those inputs fail with a clear message.
@@ -71,6 +73,12 @@ pub struct CaseArgs {
     /// Element size of the section mesh built from --tire/--preset, e.g. 6mm.
     #[arg(long, allow_hyphen_values = true)]
     pub element_size: Option<String>,
+    /// Arc around the contact meshed finely, degrees (the spec's by default).
+    #[arg(long, allow_hyphen_values = true)]
+    pub contact_arc_deg: Option<f64>,
+    /// Segments in that arc (the spec's by default).
+    #[arg(long)]
+    pub contact_segments: Option<u32>,
     /// Output directory (required).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -106,6 +114,8 @@ impl CaseArgs {
             e_belt: None,
             segments: None,
             element_size: None,
+            contact_arc_deg: None,
+            contact_segments: None,
             out: Some(out),
             verbose: false,
             lu: false,
@@ -161,6 +171,14 @@ pub struct CalibrateArgs {
     /// Belt moduli to try (default: a spread over the range of thesis Table 3.2).
     #[arg(long, default_value = "8620,86200,193400MPa")]
     pub belt_grid: String,
+    /// Widths of the tread's running surface (`geometry.tread_width_m`) to try, e.g.
+    /// 100,110,120mm; each is meshed anew (default: the spec's only).
+    #[arg(long, allow_hyphen_values = true)]
+    pub tread_width_grid: Option<String>,
+    /// Crown radii of the running surface (`geometry.tread_crown_radius_m`) to try, e.g.
+    /// 300,350,400mm (default: the spec's only).
+    #[arg(long, allow_hyphen_values = true)]
+    pub crown_radius_grid: Option<String>,
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -276,38 +294,18 @@ fn resolve(
              run the tire-static binary, or mesh first (tire-mesh ... --out DIR) and pass --mesh DIR/tire_mesh.ron"
         ))
     };
-    let element_size = match &c.element_size {
-        Some(t) => {
-            let h = parse_quantity(t, Dimension::Length)?;
-            if !(h > 0.0 && h < 0.05) {
-                return Err(
-                    StateError::invalid("--element-size", t, "must lie in (0, 50 mm)").into(),
-                );
-            }
-            Some(h)
-        }
-        None => None,
-    };
-    // the densities the stage meshes with: the spec's static mesh, then the command line
-    // (checked again: --segments and --element-size must keep the densities valid)
-    let refine = |mut spec: TireSpec| -> Result<TireSpec, Error> {
-        if let Some(m) = spec.static_mesh.take() {
-            spec.mesh = m;
-        }
-        if let Some(n) = c.segments {
-            spec.mesh.segments = n;
-        }
-        if let Some(h) = element_size {
-            spec.mesh.element_size_m = h;
-        }
-        spec.validate("the tire with --segments / --element-size applied")?;
-        Ok(spec)
-    };
+    let refine = |spec: TireSpec| static_spec(spec, c);
     if let Some(n) = c.segments {
         prov.parameter("segments", n);
     }
     if let Some(h) = &c.element_size {
         prov.parameter("element_size", h);
+    }
+    if let Some(a) = c.contact_arc_deg {
+        prov.parameter("contact_arc_deg", a);
+    }
+    if let Some(n) = c.contact_segments {
+        prov.parameter("contact_segments", n);
     }
     let (mesh, spec) = match (&c.mesh, &c.preset, &c.tire) {
         (Some(p), None, None) => {
@@ -367,9 +365,40 @@ fn resolve(
     })
 }
 
-fn materials(r: &Resolved, e_ply: Option<f64>, e_belt: Option<f64>) -> TireMaterials {
-    let mut mats = TireMaterials::from_mesh(&r.mesh, r.rubber);
-    for (i, l) in r.mesh.rebar.iter().enumerate() {
+/// The spec with the densities the stage meshes with: its static mesh, then the command
+/// line's (checked again: they must keep the densities valid).
+fn static_spec(mut spec: TireSpec, c: &CaseArgs) -> Result<TireSpec, Error> {
+    if let Some(m) = spec.static_mesh.take() {
+        spec.mesh = m;
+    }
+    if let Some(n) = c.segments {
+        spec.mesh.segments = n;
+    }
+    if let Some(t) = &c.element_size {
+        let h = parse_quantity(t, Dimension::Length)?;
+        if !(h > 0.0 && h < 0.05) {
+            return Err(StateError::invalid("--element-size", t, "must lie in (0, 50 mm)").into());
+        }
+        spec.mesh.element_size_m = h;
+    }
+    if let Some(a) = c.contact_arc_deg {
+        spec.mesh.contact_arc_deg = a;
+    }
+    if c.contact_segments.is_some() {
+        spec.mesh.contact_segments = c.contact_segments;
+    }
+    spec.validate("the tire with the command line's mesh densities applied")?;
+    Ok(spec)
+}
+
+fn materials(
+    mesh: &TireMesh,
+    rubber: NeoHooke,
+    e_ply: Option<f64>,
+    e_belt: Option<f64>,
+) -> TireMaterials {
+    let mut mats = TireMaterials::from_mesh(mesh, rubber);
+    for (i, l) in mesh.rebar.iter().enumerate() {
         match (layer_kind(&l.name), e_ply, e_belt) {
             (Some("ply"), Some(e), _) | (Some("belt"), _, Some(e)) => mats.rebar_youngs_pa[i] = e,
             _ => {}
@@ -378,8 +407,14 @@ fn materials(r: &Resolved, e_ply: Option<f64>, e_belt: Option<f64>) -> TireMater
     mats
 }
 
+/// Newton's options of the stage. Tolerance 1e-4 of the force scale: on the PIARC at 4 kN
+/// about 4 N out of balance, 0.1 % of the wheel load, which at its radial stiffness of about
+/// 200 N/mm is 0.02 mm of deflection. Much tighter, Newton stalls on the penalty contact: a
+/// node at the edge of the patch that switches in or out of the active set by a micrometre
+/// moves the residual by penalty x area x 1 um, about 0.3 N at the preset's density.
 fn options(c: &CaseArgs) -> Options {
     Options {
+        tolerance: 1e-4,
         ordering: Ordering::Amd,
         tangent: if c.lu {
             Tangent::Unsymmetric
@@ -419,7 +454,7 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
     let r = resolve(c, mesher, &mut prov)?;
     let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
-    let mats = materials(&r, r.e_ply, r.e_belt);
+    let mats = materials(&r.mesh, r.rubber, r.e_ply, r.e_belt);
     for (l, e) in r.mesh.rebar.iter().zip(&mats.rebar_youngs_pa) {
         prov.parameter(&format!("rebar {} E (Pa)", l.name), e);
     }
@@ -568,6 +603,16 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
         )
         .into());
     }
+    let grid = |text: &Option<String>, flag: &str| -> Result<Option<Vec<f64>>, Error> {
+        let Some(t) = text else { return Ok(None) };
+        let v = parse_list(t, Dimension::Length)?;
+        if v.is_empty() || v.iter().any(|&x| !(x > 0.0 && x.is_finite())) {
+            return Err(StateError::invalid(flag, t, "expected a list of lengths > 0").into());
+        }
+        Ok(Some(v))
+    };
+    let tread_widths = grid(&a.tread_width_grid, "--tread-width-grid")?;
+    let crown_radii = grid(&a.crown_radius_grid, "--crown-radius-grid")?;
     let r = resolve(c, mesher, &mut prov)?;
     let Some(spec) = r.spec.clone() else {
         return Err(Error::Usage(
@@ -578,6 +623,8 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
     let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
     let mut table = Table::new(&[
+        "tread_width_mm",
+        "crown_radius_mm",
         "e_ply_mpa",
         "e_belt_mpa",
         "length_mm",
@@ -585,55 +632,99 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
         "width_mm",
         "width_err_pct",
     ]);
-    let mut best: Option<(f64, f64, f64, f64, f64)> = None;
-    for &ep in &plies {
-        for &eb in &belts {
-            let mats = materials(&r, Some(ep), Some(eb));
-            let tm = TireModel::build(&r.mesh, &mats, "the tire mesh")?;
-            let case = StaticCase {
-                inflation_pa: r.pressure,
-                loads_n: vec![load],
-                options: options(c),
-            };
-            let res = match run_static(&tm, &case, |_| ()) {
-                Ok((res, _)) => res,
-                Err(f) => {
-                    eprintln!("tire-static calibrate: E_ply {:.0} MPa, E_belt {:.0} MPa did not converge: {}", ep / 1e6, eb / 1e6, f.error);
-                    continue;
+    let geometry = &spec.geometry;
+    let tread_widths = tread_widths.unwrap_or_else(|| vec![geometry.tread_width_m]);
+    let crown_radii = crown_radii.unwrap_or_else(|| vec![geometry.tread_crown_radius_m]);
+    let remesh = tread_widths.len() > 1
+        || crown_radii.len() > 1
+        || tread_widths[0] != geometry.tread_width_m
+        || crown_radii[0] != geometry.tread_crown_radius_m;
+    // the best trial: (score, tread width, crown radius, E_ply, E_belt, length, width)
+    let mut best: Option<(f64, f64, f64, f64, f64, f64, f64)> = None;
+    for &tw in &tread_widths {
+        for &rc in &crown_radii {
+            let mut trial = spec.clone();
+            trial.geometry.tread_width_m = tw;
+            trial.geometry.tread_crown_radius_m = rc;
+            let mesh = if remesh {
+                let m = mesher.expect("resolve meshed the spec, so there is a mesher");
+                let built = static_spec(trial, c).and_then(|t| m.mesh(&t).map_err(Error::Mesher));
+                match built {
+                    Ok(mesh) => mesh,
+                    Err(e) => {
+                        eprintln!(
+                            "tire-static calibrate: tread width {:.1} mm, crown radius {:.1} mm cannot be meshed: {e}",
+                            1e3 * tw,
+                            1e3 * rc
+                        );
+                        continue;
+                    }
                 }
+            } else {
+                r.mesh.clone()
             };
-            let p = &res.points[0];
-            let (el, ew) = errors(p, length, width);
-            table.push(&[
-                ep / 1e6,
-                eb / 1e6,
-                1e3 * p.length_m,
-                100.0 * el,
-                1e3 * p.width_m,
-                100.0 * ew,
-            ]);
-            let score = (el * el + ew * ew).sqrt();
-            if c.verbose {
-                eprintln!(
-                    "tire-static calibrate: E_ply {:.0} MPa, E_belt {:.0} MPa -> {:.1} x {:.1} mm",
-                    ep / 1e6,
-                    eb / 1e6,
-                    1e3 * p.length_m,
-                    1e3 * p.width_m
-                );
-            }
-            if best.is_none_or(|b| score < b.0) {
-                best = Some((score, ep, eb, p.length_m, p.width_m));
+            for &ep in &plies {
+                for &eb in &belts {
+                    let mats = materials(&mesh, r.rubber, Some(ep), Some(eb));
+                    let tm = TireModel::build(&mesh, &mats, "the tire mesh")?;
+                    let case = StaticCase {
+                        inflation_pa: r.pressure,
+                        loads_n: vec![load],
+                        options: options(c),
+                    };
+                    let trial = format!(
+                        "tread width {:.1} mm, crown radius {:.1} mm, E_ply {:.0} MPa, E_belt {:.0} MPa",
+                        1e3 * tw,
+                        1e3 * rc,
+                        ep / 1e6,
+                        eb / 1e6
+                    );
+                    let res = match run_static(&tm, &case, |_| ()) {
+                        Ok((res, _)) => res,
+                        Err(f) => {
+                            eprintln!(
+                                "tire-static calibrate: {trial} did not converge: {}",
+                                f.error
+                            );
+                            continue;
+                        }
+                    };
+                    let p = &res.points[0];
+                    let (el, ew) = errors(p, length, width);
+                    table.push(&[
+                        1e3 * tw,
+                        1e3 * rc,
+                        ep / 1e6,
+                        eb / 1e6,
+                        1e3 * p.length_m,
+                        100.0 * el,
+                        1e3 * p.width_m,
+                        100.0 * ew,
+                    ]);
+                    let score = (el * el + ew * ew).sqrt();
+                    if c.verbose {
+                        eprintln!(
+                            "tire-static calibrate: {trial} -> {:.1} x {:.1} mm",
+                            1e3 * p.length_m,
+                            1e3 * p.width_m
+                        );
+                    }
+                    if best.is_none_or(|b| score < b.0) {
+                        best = Some((score, tw, rc, ep, eb, p.length_m, p.width_m));
+                    }
+                }
             }
         }
     }
     table.write(&out.join("calibration.csv"))?;
-    let Some((score, ep, eb, l, w)) = best else {
+    let Some((score, tw, rc, ep, eb, l, w)) = best else {
         return Err(Error::Usage(
             "no trial of the calibration grid converged".into(),
         ));
     };
     let mut cal = spec.clone();
+    cal.geometry.tread_width_m = tw;
+    cal.geometry.tread_crown_radius_m = rc;
     for s in &mut cal.rebar {
         match layer_kind(&s.layer.name) {
             Some("ply") => s.layer.material.youngs_modulus_pa = ep,
@@ -642,7 +733,9 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
         }
     }
     prov.parameter("calibrated_e_ply_pa", ep)
-        .parameter("calibrated_e_belt_pa", eb);
+        .parameter("calibrated_e_belt_pa", eb)
+        .parameter("calibrated_tread_width_m", tw)
+        .parameter("calibrated_tread_crown_radius_m", rc);
     write_document(
         &out.join("calibrated_tire.ron"),
         &Document::new(cal, prov.finish(RunOutcome::Completed)),
@@ -650,6 +743,8 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
     let mut s = Summary::new();
     s.num("calibrated_e_ply", ep / 1e6, "MPa")
         .num("calibrated_e_belt", eb / 1e6, "MPa")
+        .num("calibrated_tread_width", 1e3 * tw, "mm")
+        .num("calibrated_crown_radius", 1e3 * rc, "mm")
         .num("footprint_length", 1e3 * l, "mm")
         .num("footprint_width", 1e3 * w, "mm")
         .num("measured_length", 1e3 * length, "mm")

@@ -104,6 +104,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
                 RevolveOptions {
                     segments: *segments,
                     contact_arc_deg: *contact_arc,
+                    contact_segments: None,
                 },
             )?
         } else {
@@ -169,13 +170,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
         }
         None => None,
     };
-    let (mesh, report) = build(
-        &spec,
-        RevolveOptions {
-            segments: spec.mesh.segments,
-            contact_arc_deg: spec.mesh.contact_arc_deg,
-        },
-    )?;
+    let (mesh, report) = build(&spec, RevolveOptions::from(&spec.mesh))?;
     write_all(&mesh, &report, &r, inflation, out, &prov)
 }
 

@@ -5,7 +5,7 @@ use crate::checks;
 use crate::revolve::{revolve, section_angles, with_lateral_grooves};
 use crate::section::mesh_section;
 use crate::Error;
-use roadgrip_state::tire::TireSpec;
+use roadgrip_state::tire::{MeshDensity, TireSpec};
 use roadgrip_state::tire_mesh::{Mesh2d, TireMesh};
 
 /// Circumferential mesh options.
@@ -13,6 +13,18 @@ use roadgrip_state::tire_mesh::{Mesh2d, TireMesh};
 pub struct RevolveOptions {
     pub segments: u32,
     pub contact_arc_deg: f64,
+    /// Segments in the contact arc; `None`: the default rule of [`section_angles`].
+    pub contact_segments: Option<u32>,
+}
+
+impl From<&MeshDensity> for RevolveOptions {
+    fn from(d: &MeshDensity) -> Self {
+        RevolveOptions {
+            segments: d.segments,
+            contact_arc_deg: d.contact_arc_deg,
+            contact_segments: d.contact_segments,
+        }
+    }
 }
 
 /// Headline figures of a built mesh.
@@ -37,7 +49,7 @@ pub struct MeshReport {
 pub fn build(spec: &TireSpec, opts: RevolveOptions) -> Result<(TireMesh, MeshReport), Error> {
     let section = mesh_section(spec)?;
     checks::check_jacobians_2d(&section.mesh)?;
-    let angles = section_angles(opts.segments, opts.contact_arc_deg);
+    let angles = section_angles(opts.segments, opts.contact_arc_deg, opts.contact_segments);
     let (angles, in_groove) = match &spec.grooves.lateral {
         Some(l) => with_lateral_grooves(&angles, l.count, 0.5 * l.width_m / spec.outer_radius()),
         None => {
@@ -62,7 +74,7 @@ pub fn build(spec: &TireSpec, opts: RevolveOptions) -> Result<(TireMesh, MeshRep
 /// Revolve an imported section (no grooves to cut) and check it.
 pub fn revolve_section(mesh: &mut TireMesh, opts: RevolveOptions) -> Result<MeshReport, Error> {
     checks::check_jacobians_2d(&mesh.mesh2d)?;
-    let angles = section_angles(opts.segments, opts.contact_arc_deg);
+    let angles = section_angles(opts.segments, opts.contact_arc_deg, opts.contact_segments);
     mesh.mesh3d = Some(revolve(&mesh.mesh2d, &angles, |_, _| false));
     check(mesh, 0)
 }

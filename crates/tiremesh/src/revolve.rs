@@ -15,10 +15,15 @@ use std::f64::consts::TAU;
 /// Plane angles over [0, 2 pi): `segments` segments, the fine ones uniform over the contact
 /// arc (centred on theta = 0), the coarse ones growing geometrically towards theta = pi.
 ///
-/// Rule: n_fine = the even number nearest to 3 N arc / 360 (three times the uniform density
-/// in the arc), at least 2; if that leaves fewer than 2 coarse segments, or the coarse
-/// segments would be finer than the fine ones, the spacing is uniform.
-pub fn section_angles(segments: u32, contact_arc_deg: f64) -> Vec<f64> {
+/// Rule: n_fine = `contact_segments` if given, else the even number nearest to 3 N arc / 360
+/// (three times the uniform density in the arc), at least 2; if that leaves fewer than 2
+/// coarse segments, or the coarse segments would be finer than the fine ones, the spacing is
+/// uniform.
+pub fn section_angles(
+    segments: u32,
+    contact_arc_deg: f64,
+    contact_segments: Option<u32>,
+) -> Vec<f64> {
     let n = segments as usize;
     let arc = contact_arc_deg.to_radians().min(TAU);
     let uniform = || {
@@ -26,7 +31,10 @@ pub fn section_angles(segments: u32, contact_arc_deg: f64) -> Vec<f64> {
             .map(|k| TAU * k as f64 / n as f64)
             .collect::<Vec<f64>>()
     };
-    let n_fine = ((3.0 * n as f64 * arc / TAU / 2.0).round() as usize * 2).max(2);
+    let n_fine = match contact_segments {
+        Some(k) => k as usize,
+        None => ((3.0 * n as f64 * arc / TAU / 2.0).round() as usize * 2).max(2),
+    };
     if n_fine + 2 > n {
         return uniform();
     }

@@ -65,6 +65,7 @@ fn test_ccx_inflates_the_exported_piarc_section_and_tire() {
         RevolveOptions {
             segments: 6,
             contact_arc_deg: 360.0,
+            contact_segments: None,
         },
     )
     .unwrap();

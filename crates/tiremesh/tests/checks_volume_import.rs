@@ -15,6 +15,7 @@ fn opts(segments: u32, arc: f64) -> RevolveOptions {
     RevolveOptions {
         segments,
         contact_arc_deg: arc,
+        contact_segments: None,
     }
 }
 
@@ -61,7 +62,7 @@ fn test_revolved_rectangle_volume_is_closed_form_sin_sum_times_moment() {
         ..Default::default()
     };
     check_jacobians_2d(&mesh).unwrap();
-    let angles = section_angles(36, 60.0);
+    let angles = section_angles(36, 60.0, None);
     let m3 = revolve(&mesh, &angles, |_, _| false);
     assert!(m3
         .cells
@@ -87,7 +88,7 @@ fn test_inverted_element_is_refused_with_its_id() {
 
 #[test]
 fn test_contact_arc_is_fine_and_the_rest_coarse() {
-    let a = section_angles(72, 40.0);
+    let a = section_angles(72, 40.0, None);
     assert_eq!(a.len(), 72);
     assert_eq!(a[0], 0.0);
     let w = roadgrip_tiremesh::checks::segment_widths(&a);
@@ -95,6 +96,33 @@ fn test_contact_arc_is_fine_and_the_rest_coarse() {
     let fine = 40f64.to_radians() / 24.0;
     assert!((w[0] - fine).abs() < 1e-12 && (w[71] - fine).abs() < 1e-12);
     assert!(w[36] > 4.0 * fine, "coarse at the top: {}", w[36]);
+}
+
+#[test]
+fn test_explicit_contact_segments_set_the_fine_spacing() {
+    let a = section_angles(48, 34.0, Some(28));
+    let w = roadgrip_tiremesh::checks::segment_widths(&a);
+    assert_eq!(a.len(), 48);
+    assert!((w.iter().sum::<f64>() - TAU).abs() < 1e-12);
+    let fine = 34f64.to_radians() / 28.0;
+    let n_fine = w.iter().filter(|&&d| (d - fine).abs() < 1e-12).count();
+    assert_eq!(n_fine, 28, "{w:?}");
+    // the default rule at the same density puts 2 round(3 x 48 x 34 / 720) = 14 there
+    let d = roadgrip_tiremesh::checks::segment_widths(&section_angles(48, 34.0, None));
+    assert!((d[0] - 34f64.to_radians() / 14.0).abs() < 1e-12);
+}
+
+#[test]
+fn test_contact_segments_that_leave_no_coarse_ones_are_refused() {
+    let (mut spec, _) = preset("piarc-165r15").unwrap();
+    spec.mesh.segments = 48;
+    for bad in [1, 7, 48, 47] {
+        spec.mesh.contact_segments = Some(bad);
+        let e = spec.validate("piarc").unwrap_err().to_string();
+        assert!(e.contains("mesh.contact_segments"), "{bad}: {e}");
+    }
+    spec.mesh.contact_segments = Some(46);
+    spec.validate("piarc").unwrap();
 }
 
 const ANNULUS: &str = "** a small annulus: 3 x 2 CAX4 plus one CAX3, a rebar line

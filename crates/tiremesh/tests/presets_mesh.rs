@@ -9,6 +9,7 @@ fn opts(segments: u32) -> RevolveOptions {
     RevolveOptions {
         segments,
         contact_arc_deg: 40.0,
+        contact_segments: None,
     }
 }
 
