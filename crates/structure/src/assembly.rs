@@ -207,21 +207,17 @@ impl<'m> System<'m> {
                 let road = ids[0] as usize;
                 let (_, xa) = self.x(u, ids[1]);
                 let z_road = c.z0 + u[3 * road + 2];
-                let pen = z_road - xa[2];
+                let (p, dp) = c.pressure(z_road - xa[2]);
+                let (f, kk) = (p * c.areas[i], dp * c.areas[i]);
                 r.iter_mut().for_each(|v| *v = 0.0);
-                let kk = c.penalty_pa_m * c.areas[i];
+                r[2] = f;
+                r[5] = -f;
                 if let Some(k) = k {
                     k.iter_mut().for_each(|v| *v = 0.0);
-                    if pen > 0.0 {
-                        k[2 * 6 + 2] = kk;
-                        k[2 * 6 + 5] = -kk;
-                        k[5 * 6 + 2] = -kk;
-                        k[5 * 6 + 5] = kk;
-                    }
-                }
-                if pen > 0.0 {
-                    r[2] = kk * pen;
-                    r[5] = -kk * pen;
+                    k[2 * 6 + 2] = kk;
+                    k[2 * 6 + 5] = -kk;
+                    k[5 * 6 + 2] = -kk;
+                    k[5 * 6 + 5] = kk;
                 }
                 Ok(())
             }
@@ -343,8 +339,8 @@ impl<'m> System<'m> {
             .zip(&c.areas)
             .map(|(&n, &a)| {
                 let (_, x) = self.x(u, n);
-                let pen = (z_road - x[2]).max(0.0);
-                (c.penalty_pa_m * pen, c.penalty_pa_m * pen * a)
+                let (p, _) = c.pressure(z_road - x[2]);
+                (p, p * a)
             })
             .collect()
     }

@@ -77,8 +77,29 @@ pub struct Contact {
     pub areas: Vec<f64>,
     /// Penalty stiffness per unit area, Pa/m: contact pressure = penalty x penetration.
     pub penalty_pa_m: f64,
+    /// Half-width delta of the band around first touch where the penalty law is smoothed, m
+    /// (0: the plain law); see [`Contact::pressure`].
+    pub smoothing_m: f64,
     /// Initial height of the road plane, m.
     pub z0: f64,
+}
+
+impl Contact {
+    /// Contact pressure (Pa) and its slope dp/dg (Pa/m) at penetration g (m): p = k g for
+    /// g >= delta, p = k (g + delta)^2 / (4 delta) for |g| < delta, 0 below -delta. The
+    /// smoothed law is C1, so a node at the edge of the patch does not switch the tangent on
+    /// and off from one Newton iteration to the next; for g >= delta it is the plain penalty.
+    #[inline]
+    pub fn pressure(&self, g: f64) -> (f64, f64) {
+        let (k, d) = (self.penalty_pa_m, self.smoothing_m);
+        if g >= d {
+            (k * g, k)
+        } else if g > -d {
+            (k * (g + d) * (g + d) / (4.0 * d), k * (g + d) / (2.0 * d))
+        } else {
+            (0.0, 0.0)
+        }
+    }
 }
 
 /// The whole model.

@@ -31,6 +31,8 @@ pub struct TireMaterials {
     pub rebar_youngs_pa: Vec<f64>,
     /// Contact penalty, Pa/m.
     pub penalty_pa_m: f64,
+    /// Smoothing of the penalty law around first touch, m (`model::Contact::pressure`).
+    pub contact_smoothing_m: f64,
 }
 
 impl TireMaterials {
@@ -44,6 +46,8 @@ impl TireMaterials {
                 .map(|l| l.material.youngs_modulus_pa)
                 .collect(),
             penalty_pa_m: 5.0e9,
+            // 10 um: a quarter of the 40 um a 200 kPa contact penetrates at 5e9 Pa/m
+            contact_smoothing_m: 1.0e-5,
         }
     }
 }
@@ -261,6 +265,7 @@ impl TireModel {
             nodes: cand,
             areas,
             penalty_pa_m: mats.penalty_pa_m,
+            smoothing_m: mats.contact_smoothing_m,
             z0: z_low - 0.03,
         });
         model.dedup_fixed();

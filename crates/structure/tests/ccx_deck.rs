@@ -105,6 +105,7 @@ fn block(
         nodes,
         areas,
         penalty_pa_m: PENALTY,
+        smoothing_m: 0.0,
         z0: -GAP,
     });
     (m, faces)

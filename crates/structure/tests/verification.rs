@@ -383,6 +383,7 @@ fn test_hertz_cylinder_on_rigid_plane_half_width_and_peak_pressure() {
         nodes: nodes.clone(),
         areas,
         penalty_pa_m: 1.0e4 * e / rr,
+        smoothing_m: 0.0,
         z0: -rr - 1e-4,
     });
     let mut s = Solver::new(&m, tight()).unwrap();
