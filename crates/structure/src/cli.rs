@@ -407,11 +407,11 @@ fn materials(
     mats
 }
 
-/// Newton's options of the stage. Tolerance 1e-4 of the force scale: on the PIARC at 4 kN
-/// about 4 N out of balance, 0.1 % of the wheel load, which at its radial stiffness of about
-/// 200 N/mm is 0.02 mm of deflection. Much tighter, Newton stalls on the penalty contact: a
-/// node at the edge of the patch that switches in or out of the active set by a micrometre
-/// moves the residual by penalty x area x 1 um, about 0.3 N at the preset's density.
+/// Newton's options of the stage. Tolerance 1e-4 of the force scale: on the PIARC at 4 kN at
+/// most about 11 N out of balance, 0.3 % of the wheel load, about 0.05 mm of deflection at its
+/// radial stiffness of about 200 N/mm. Newton on the loaded tire levels off at a residual floor
+/// near 1e-5 of the force scale (0.3 N on the preset at 4 kN, smoothed contact or not; cause not
+/// yet found, docs/performance.md), so a tighter tolerance stalls the run.
 fn options(c: &CaseArgs) -> Options {
     Options {
         tolerance: 1e-4,
@@ -646,10 +646,11 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
             let mut trial = spec.clone();
             trial.geometry.tread_width_m = tw;
             trial.geometry.tread_crown_radius_m = rc;
+            let built;
             let mesh = if remesh {
                 let m = mesher.expect("resolve meshed the spec, so there is a mesher");
-                let built = static_spec(trial, c).and_then(|t| m.mesh(&t).map_err(Error::Mesher));
-                match built {
+                let m_built = static_spec(trial, c).and_then(|t| m.mesh(&t).map_err(Error::Mesher));
+                built = match m_built {
                     Ok(mesh) => mesh,
                     Err(e) => {
                         eprintln!(
@@ -659,14 +660,15 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
                         );
                         continue;
                     }
-                }
+                };
+                &built
             } else {
-                r.mesh.clone()
+                &r.mesh
             };
             for &ep in &plies {
                 for &eb in &belts {
-                    let mats = materials(&mesh, r.rubber, Some(ep), Some(eb));
-                    let tm = TireModel::build(&mesh, &mats, "the tire mesh")?;
+                    let mats = materials(mesh, r.rubber, Some(ep), Some(eb));
+                    let tm = TireModel::build(mesh, &mats, "the tire mesh")?;
                     let case = StaticCase {
                         inflation_pa: r.pressure,
                         loads_n: vec![load],

@@ -300,3 +300,44 @@ mod tests {
         outward(&w, Solid::Wedge([0, 1, 2, 3, 4, 5]), 5);
     }
 }
+
+#[cfg(test)]
+mod contact_law_tests {
+    use super::Contact;
+
+    fn contact(smoothing_m: f64) -> Contact {
+        Contact {
+            nodes: vec![],
+            areas: vec![],
+            penalty_pa_m: 5.0e9,
+            smoothing_m,
+            z0: 0.0,
+        }
+    }
+
+    #[test]
+    fn test_smoothed_penalty_is_c1_and_plain_beyond_the_band() {
+        let (c, d) = (contact(1.0e-5), 1.0e-5);
+        let k = c.penalty_pa_m;
+        // plain penalty from +delta on, nothing below -delta
+        assert_eq!(c.pressure(3.0e-5), (k * 3.0e-5, k));
+        assert_eq!(c.pressure(-2.0e-5), (0.0, 0.0));
+        // value and slope continuous at both ends of the band: across 2e-12 m the value moves
+        // by the slope x 2e-12 (0.01 Pa), where a jump would be of order k delta = 5e4 Pa
+        for g in [d, -d] {
+            let (lo, hi) = (c.pressure(g - 1e-12), c.pressure(g + 1e-12));
+            assert!((lo.0 - hi.0).abs() <= 4e-12 * k, "{g}: {lo:?} {hi:?}");
+            assert!((lo.1 - hi.1).abs() <= 1e-6 * k, "{g}: {lo:?} {hi:?}");
+        }
+        // the slope is the derivative of the pressure inside the band (central difference)
+        for g in [-0.5e-5, 0.0, 0.7e-5] {
+            let h = 1e-9;
+            let fd = (c.pressure(g + h).0 - c.pressure(g - h).0) / (2.0 * h);
+            assert!((fd - c.pressure(g).1).abs() <= 1e-6 * k, "{g}");
+        }
+        // without smoothing: the plain law
+        let p = contact(0.0);
+        assert_eq!(p.pressure(-1.0e-9), (0.0, 0.0));
+        assert_eq!(p.pressure(2.0e-5), (k * 2.0e-5, k));
+    }
+}
