@@ -49,6 +49,10 @@ struct Args {
     /// Thickness of the ccx membranes that carry the rebar.
     #[arg(long, default_value = "0.5mm")]
     membrane_thickness: String,
+    /// In-plane transverse and shear moduli of the ccx rebar membranes, as a fraction of the
+    /// rubber's Young's modulus (roadgrip's fibre membrane has none).
+    #[arg(long, default_value_t = 1.0e-4)]
+    transverse_fraction: f64,
     /// ccx element of the hexahedra: C3D8I (incompatible modes) or C3D8 (fully integrated).
     #[arg(long, default_value = "C3D8I")]
     hex: String,
@@ -206,6 +210,7 @@ fn main() {
         };
         let opts = DeckOptions {
             membrane_thickness_m: t_membrane,
+            transverse_fraction: a.transverse_fraction,
             hex_element,
             ..DeckOptions::default()
         };

@@ -409,9 +409,10 @@ fn materials(
 
 /// Newton's options of the stage. Tolerance 1e-4 of the force scale: on the PIARC at 4 kN at
 /// most about 11 N out of balance, 0.3 % of the wheel load, about 0.05 mm of deflection at its
-/// radial stiffness of about 200 N/mm. Newton on the loaded tire levels off at a residual floor
-/// near 1e-5 of the force scale (0.3 N on the preset at 4 kN, smoothed contact or not; cause not
-/// yet found, docs/performance.md), so a tighter tolerance stalls the run.
+/// radial stiffness of about 200 N/mm. (The residual floor that once stalled tighter
+/// tolerances, and the 150 kPa runs, was the linear convergence of the stabilised tangent
+/// where the tangent is indefinite; `Tangent::Auto` now factorises it by LBL^T,
+/// docs/performance.md.)
 fn options(c: &CaseArgs) -> Options {
     Options {
         tolerance: 1e-4,
@@ -639,7 +640,8 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
         || crown_radii.len() > 1
         || tread_widths[0] != geometry.tread_width_m
         || crown_radii[0] != geometry.tread_crown_radius_m;
-    // the best trial: (score, tread width, crown radius, E_ply, E_belt, length, width)
+    // the best trial, the smallest larger error of length and width:
+    // (score, tread width, crown radius, E_ply, E_belt, length, width)
     let mut best: Option<(f64, f64, f64, f64, f64, f64, f64)> = None;
     for &tw in &tread_widths {
         for &rc in &crown_radii {
@@ -703,7 +705,8 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
                         1e3 * p.width_m,
                         100.0 * ew,
                     ]);
-                    let score = (el * el + ew * ew).sqrt();
+                    // the larger of the two errors: the match is judged in both dimensions
+                    let score = el.abs().max(ew.abs());
                     if c.verbose {
                         eprintln!(
                             "tire-static calibrate: {trial} -> {:.1} x {:.1} mm",
@@ -751,7 +754,7 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
         .num("footprint_width", 1e3 * w, "mm")
         .num("measured_length", 1e3 * length, "mm")
         .num("measured_width", 1e3 * width, "mm")
-        .num("combined_error", 100.0 * score, "%")
+        .num("largest_error", 100.0 * score, "%")
         .num("wall_time", started.elapsed().as_secs_f64(), "s");
     s.write(&out.join("summary.csv"))?;
     Ok(s)

@@ -4,8 +4,11 @@
 //!
 //! Measurement: the gap g = z - z_road of the deformed tread is interpolated linearly over
 //! the tread faces (each quad split into two triangles) and sampled on a raster of the road
-//! plane; the patch is where g < 0 (the penalty pressure p = k (-g) > 0 there). Length and
-//! width are the extents of the patch along x and y, the area its raster area.
+//! plane; the patch is where g < 0 (the penalty pressure p = k (-g) > 0 there), the area is
+//! its raster area and the print image its pressure. Length (along x, the rolling direction)
+//! and width (along y, the axle) are the extents of the patch with its edges placed between
+//! the nodes ([`crate::contact_edge`]): the touching nodes alone step the length by two node
+//! spacings at a time (28 mm on the preset).
 
 use crate::model::Face;
 use crate::newton::{Options, Road, SolveError, Solver, StepReport, Target, Timing};
@@ -145,26 +148,10 @@ pub fn measure(tm: &TireModel, u: &[f64], z_road: f64, k: f64) -> Patch {
             }
         }
     }
-    let (mut imin, mut imax, mut jmin, mut jmax, mut cells) =
-        (usize::MAX, 0, usize::MAX, 0, 0usize);
-    for j in 0..ny {
-        for i in 0..nx {
-            if pr[i + nx * j] > 0.0 {
-                imin = imin.min(i);
-                imax = imax.max(i);
-                jmin = jmin.min(j);
-                jmax = jmax.max(j);
-                cells += 1;
-            }
-        }
-    }
-    let (length, width) = if cells == 0 {
-        (0.0, 0.0)
-    } else {
-        (
-            (imax - imin + 1) as f64 * CELL_M,
-            (jmax - jmin + 1) as f64 * CELL_M,
-        )
+    let cells = pr.iter().filter(|&&p| p > 0.0).count();
+    let (length, width) = match edge_extent(tm, u, z_road) {
+        Some([lo, hi]) if cells > 0 => (hi[0] - lo[0], hi[1] - lo[1]),
+        _ => (0.0, 0.0),
     };
     Patch {
         image: PressureImage {
@@ -178,6 +165,35 @@ pub fn measure(tm: &TireModel, u: &[f64], z_road: f64, k: f64) -> Patch {
         width_m: width,
         area_m2: cells as f64 * CELL_M * CELL_M,
     }
+}
+
+/// The patch extent of [`crate::contact_edge::patch_extent`] on the deformed tread faces.
+fn edge_extent(tm: &TireModel, u: &[f64], z_road: f64) -> Option<[[f64; 2]; 2]> {
+    let mut local = std::collections::HashMap::new();
+    let (mut xy, mut gap) = (Vec::new(), Vec::new());
+    let mut edges = Vec::new();
+    for f in &tm.tread_faces {
+        let ids: Vec<u32> = f
+            .nodes()
+            .iter()
+            .map(|&n| {
+                *local.entry(n).or_insert_with(|| {
+                    let (p, i) = (tm.model.nodes[n as usize], 3 * n as usize);
+                    xy.push([p[0] + u[i], p[1] + u[i + 1]]);
+                    gap.push(p[2] + u[i + 2] - z_road);
+                    xy.len() as u32 - 1
+                })
+            })
+            .collect();
+        for (k, &a) in ids.iter().enumerate() {
+            let b = ids[(k + 1) % ids.len()];
+            edges.push([a.min(b), a.max(b)]);
+        }
+    }
+    // each edge once, in a deterministic order of the neighbours
+    edges.sort_unstable();
+    edges.dedup();
+    crate::contact_edge::patch_extent(&xy, &gap, &edges)
 }
 
 /// Contact pressure at each contact candidate node.

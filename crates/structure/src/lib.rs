@@ -10,6 +10,7 @@ pub mod ccx_deck;
 pub mod ccx_footprint;
 pub mod ccx_results;
 pub mod cli;
+pub mod contact_edge;
 pub mod footprint;
 pub mod meshgen;
 pub mod model;

@@ -32,9 +32,17 @@ pub enum Tangent {
     /// LU of the full consistent (unsymmetric) tangent.
     Unsymmetric,
     /// Cholesky of the symmetric tangent; where that is not positive definite (cords in
-    /// compression on a coarse host mesh, an overshooting iterate), Cholesky of the stabilised
-    /// tangent without the softening of compressed cords for that iteration.
+    /// compression, an overshooting iterate), Bunch-Kaufman LBL^T of the same tangent, and
+    /// only where that is singular, Cholesky of the stabilised tangent without the softening of
+    /// compressed cords for that iteration. Quadratic near an equilibrium whose tangent is
+    /// indefinite (the PIARC preset's compressed belt edges), where the stabilised tangent
+    /// creeps.
     Auto,
+    /// Cholesky of the symmetric tangent; where that is not positive definite, of the
+    /// stabilised tangent for that iteration. Linear where the tangent is indefinite, but on
+    /// coarse hosts whose compressed cords buckle (the 78 mm toy tire) it finds the
+    /// equilibrium where the consistent steps cycle between two iterates.
+    AutoStabilised,
 }
 
 /// The fill-reducing ordering of the factorisation.
@@ -61,7 +69,7 @@ pub struct Options {
 impl Default for Options {
     fn default() -> Self {
         Options {
-            tangent: Tangent::Auto,
+            tangent: Tangent::AutoStabilised,
             ordering: Ordering::Amd,
             max_iterations: 16,
             tolerance: 1e-6,
@@ -173,7 +181,7 @@ impl<'m> Solver<'m> {
         let t = Instant::now();
         let system = System::new(model);
         let kind = match options.tangent {
-            Tangent::Symmetric | Tangent::Auto => Factorisation::Cholesky,
+            Tangent::Symmetric | Tangent::Auto | Tangent::AutoStabilised => Factorisation::Cholesky,
             Tangent::Unsymmetric => Factorisation::Lu,
         };
         let ordering = match options.ordering {
@@ -362,7 +370,7 @@ impl<'m> Solver<'m> {
         }
         let kind = match self.options.tangent {
             Tangent::Unsymmetric => TangentKind::Consistent,
-            Tangent::Symmetric | Tangent::Auto => TangentKind::Symmetric,
+            Tangent::Symmetric | Tangent::Auto | Tangent::AutoStabilised => TangentKind::Symmetric,
         };
         let mut r = vec![0.0; n];
         let mut history = Vec::new();
@@ -415,79 +423,15 @@ impl<'m> Solver<'m> {
             {
                 return Ok(Ok(history));
             }
-            // K du = -R, prescribed dofs moved to their values
-            for (d, v) in du.iter_mut().zip(&r) {
-                *d = -v;
-            }
-            let diag = self.k.diagonal();
-            let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / n as f64;
-            // Under load control the road's vertical dof is held by the active contact only; an
-            // iterate that lifts the tire off the road would leave it singular. A tiny spring
-            // in the matrix alone (not the residual) keeps the system regular without moving
-            // the converged solution.
-            if let (Some(r), Some(Road::Force(_))) = (self.model().road_node(), target.road) {
-                let d = 3 * r + 2;
-                if let Some(pos) = self.k.pattern.position(d, d) {
-                    self.k.values[pos] += 1e-6 * scale.max(diag[d].abs());
-                }
-            }
-            for &(d, v) in &fixed {
-                self.k
-                    .constrain(d, v - self.u[d], scale.max(1e-30), &mut du);
-            }
-            let t = Instant::now();
-            let mut factored = self.linear.factor(&self.k);
-            if factored.is_err() && self.options.tangent == Tangent::Auto {
-                if self.options.verbose {
-                    eprintln!(
-                        "  tangent not positive definite: stabilised tangent for this iteration"
-                    );
-                }
-                let mut r2 = vec![0.0; n];
-                let res = self.system.assemble(
-                    &self.u,
-                    &load,
-                    TangentKind::Stabilised,
-                    &mut r2,
-                    Some(&mut self.k),
-                );
-                if res.is_err() {
-                    return Ok(Err(IncrementFailure {
-                        history,
-                        inverted: vec![],
-                    }));
-                }
-                for (d, v) in du.iter_mut().zip(&r2) {
-                    *d = -v;
-                }
-                let diag = self.k.diagonal();
-                let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / n as f64;
-                for &(d, v) in &fixed {
-                    self.k
-                        .constrain(d, v - self.u[d], scale.max(1e-30), &mut du);
-                }
-                factored = self.linear.factor(&self.k);
-            }
-            if let Err(e) = factored {
-                self.timing.factor_s += t.elapsed().as_secs_f64();
-                if self.options.verbose {
-                    eprintln!("  factorisation failed: {e}");
-                }
+            let ok = self.direction(&load, target.road, &fixed, &r, &mut du)?;
+            if !ok {
                 return Ok(Err(IncrementFailure {
                     history,
                     inverted: vec![],
                 }));
             }
-            self.timing.factor_s += t.elapsed().as_secs_f64();
-            self.timing.factorisations += 1;
-            let t = Instant::now();
-            self.linear.solve(&mut du);
-            self.timing.solve_s += t.elapsed().as_secs_f64();
-            let u_max = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            let du_max = du.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-            last_du = du_max / u_max.max(1e-300);
-            // line search: halve while the trial inverts elements or raises |R|
             let base = self.u.clone();
+            // line search: halve while the trial inverts elements or raises |R|
             let mut alpha = 1.0;
             loop {
                 for i in 0..n {
@@ -532,11 +476,127 @@ impl<'m> Solver<'m> {
                 }
                 alpha *= 0.5;
             }
+            let u_max = self.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let du_max = du.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            last_du = alpha * du_max / u_max.max(1e-300);
         }
         history.push(rn);
         Ok(Err(IncrementFailure {
             history,
             inverted: vec![],
         }))
+    }
+
+    /// The Newton correction K du = -R at the current iterate, with the prescribed dofs moved
+    /// to their values; `self.k` holds the tangent of `self.u` on entry. The tangent is
+    /// factorised by Cholesky; where it is not positive definite (cords in compression), under
+    /// `Tangent::Auto` by Bunch-Kaufman LBL^T, so that Newton keeps its quadratic rate on the
+    /// consistent tangent, and under `Tangent::AutoStabilised` (or where the LBL^T solve is
+    /// not accurate: a singular tangent) the correction comes from the stabilised tangent,
+    /// which is positive definite and converges linearly. Ok(false): no correction could be
+    /// computed.
+    fn direction(
+        &mut self,
+        load: &LoadAt,
+        road: Option<Road>,
+        fixed: &[(usize, f64)],
+        r: &[f64],
+        du: &mut [f64],
+    ) -> Result<bool, SolveError> {
+        let n = du.len();
+        for (d, v) in du.iter_mut().zip(r) {
+            *d = -v;
+        }
+        self.regularise_road(road);
+        self.constrain(fixed, du);
+        let t = Instant::now();
+        let mut factored = self.linear.factor(&self.k);
+        if factored.is_err() && self.options.tangent == Tangent::Auto {
+            let rhs = du.to_vec();
+            self.linear.factor_indefinite(&self.k)?;
+            self.timing.factorisations += 1;
+            self.linear.solve(du);
+            let mut kx = vec![0.0; n];
+            self.k.mul_vec(du, &mut kx);
+            let err = kx
+                .iter()
+                .zip(&rhs)
+                .map(|(a, b)| (a - b).powi(2))
+                .sum::<f64>();
+            let size = rhs.iter().map(|b| b * b).sum::<f64>();
+            self.timing.factor_s += t.elapsed().as_secs_f64();
+            if err.is_finite() && err <= 1e-16 * size {
+                if self.options.verbose {
+                    eprintln!("  tangent indefinite: LBL^T");
+                }
+                return Ok(true);
+            }
+            du.copy_from_slice(&rhs);
+        }
+        let stabilise = matches!(
+            self.options.tangent,
+            Tangent::Auto | Tangent::AutoStabilised
+        );
+        if factored.is_err() && stabilise {
+            if self.options.verbose {
+                eprintln!("  tangent not positive definite: stabilised tangent for this iteration");
+            }
+            let t = Instant::now();
+            let mut r2 = vec![0.0; n];
+            let res = self.system.assemble(
+                &self.u,
+                load,
+                TangentKind::Stabilised,
+                &mut r2,
+                Some(&mut self.k),
+            );
+            self.timing.assembly_s += t.elapsed().as_secs_f64();
+            self.timing.assemblies += 1;
+            if res.is_err() {
+                return Ok(false);
+            }
+            for (d, v) in du.iter_mut().zip(&r2) {
+                *d = -v;
+            }
+            self.regularise_road(road);
+            self.constrain(fixed, du);
+            factored = self.linear.factor(&self.k);
+        }
+        self.timing.factor_s += t.elapsed().as_secs_f64();
+        if let Err(e) = factored {
+            if self.options.verbose {
+                eprintln!("  factorisation failed: {e}");
+            }
+            return Ok(false);
+        }
+        self.timing.factorisations += 1;
+        let t = Instant::now();
+        self.linear.solve(du);
+        self.timing.solve_s += t.elapsed().as_secs_f64();
+        Ok(true)
+    }
+
+    /// Under load control the road's vertical dof is held by the active contact only; an
+    /// iterate that lifts the tire off the road would leave it singular. A tiny spring in the
+    /// matrix alone (not the residual) keeps the system regular without moving the converged
+    /// solution.
+    fn regularise_road(&mut self, road: Option<Road>) {
+        if let (Some(r), Some(Road::Force(_))) = (self.model().road_node(), road) {
+            let d = 3 * r + 2;
+            let diag = self.k.diagonal();
+            let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / diag.len() as f64;
+            if let Some(pos) = self.k.pattern.position(d, d) {
+                self.k.values[pos] += 1e-6 * scale.max(diag[d].abs());
+            }
+        }
+    }
+
+    /// Move the prescribed dofs to their values in K du = rhs (unit-scaled rows).
+    fn constrain(&mut self, fixed: &[(usize, f64)], du: &mut [f64]) {
+        let diag = self.k.diagonal();
+        let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / diag.len() as f64;
+        for &(d, v) in fixed {
+            self.k.constrain(d, v - self.u[d], scale.max(1e-30), du);
+        }
     }
 }

@@ -1,7 +1,8 @@
 //! Sparse direct solvers from faer: Cholesky (LL^T) for symmetric positive definite systems,
-//! LU with partial pivoting for unsymmetric ones (a follower pressure, convection). The
-//! symbolic factorisation (fill-reducing ordering, elimination tree, supernodes) is done once
-//! per pattern; each `factor` call reuses it.
+//! Bunch-Kaufman LBL^T (pivoting inside each supernode) on the same analysis for symmetric
+//! indefinite ones, LU with partial pivoting for unsymmetric ones (a follower pressure,
+//! convection). The symbolic factorisation (fill-reducing ordering, elimination tree,
+//! supernodes) is done once per pattern; each `factor` call reuses it.
 
 use super::{CscMatrix, SparsityPattern};
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -9,7 +10,7 @@ use faer::linalg::cholesky::llt::factor::LltRegularization;
 use faer::linalg::solvers::Solve;
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, LltRef, SymbolicCholesky, SymmetricOrdering,
+    factorize_symbolic_cholesky, IntranodeLbltRef, LltRef, SymbolicCholesky, SymmetricOrdering,
 };
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMatRef};
@@ -49,12 +50,36 @@ pub enum SolverError {
 enum Numeric {
     None,
     Cholesky(Vec<f64>),
+    /// L values, the subdiagonal of the block-diagonal B, the pivoting permutation.
+    Lblt {
+        values: Vec<f64>,
+        subdiag: Vec<f64>,
+        forward: Vec<usize>,
+        inverse: Vec<usize>,
+    },
     Lu(Box<Lu<usize, f64>>),
 }
 
 enum Symbolic {
     Cholesky(Box<SymbolicCholesky<usize>>),
     Lu(SymbolicLu<usize>),
+}
+
+/// faer's view of `a` on the analysed pattern (`n`, `col_ptr`, `row_idx`).
+fn view<'a>(
+    n: usize,
+    col_ptr: &'a [usize],
+    row_idx: &'a [usize],
+    a: &'a CscMatrix,
+) -> SparseColMatRef<'a, usize, f64> {
+    assert_eq!(
+        a.pattern.n, n,
+        "matrix of another size than the analysed pattern"
+    );
+    SparseColMatRef::new(
+        SymbolicSparseColMatRef::new_checked(n, n, col_ptr, None, row_idx),
+        &a.values,
+    )
 }
 
 /// A direct solver bound to one sparsity pattern.
@@ -120,21 +145,11 @@ impl DirectSolver {
 
     /// Numeric factorisation of `a` (which must be on the pattern given to `new`).
     pub fn factor(&mut self, a: &CscMatrix) -> Result<(), SolverError> {
-        assert_eq!(
-            a.pattern.n, self.n,
-            "matrix of another size than the analysed pattern"
-        );
-        let sym = SymbolicSparseColMatRef::new_checked(
-            self.n,
-            self.n,
-            &self.col_ptr,
-            None,
-            &self.row_idx,
-        );
-        let mat = SparseColMatRef::new(sym, &a.values);
+        let mut values = self.take_values();
+        let mat = view(self.n, &self.col_ptr, &self.row_idx, a);
         self.numeric = match &self.symbolic {
             Symbolic::Cholesky(s) => {
-                let mut values = vec![0.0; s.len_val()];
+                values.resize(s.len_val(), 0.0);
                 let par = faer::get_global_parallelism();
                 let mut mem =
                     MemBuffer::new(s.factorize_numeric_llt_scratch::<f64>(par, Default::default()));
@@ -155,6 +170,59 @@ impl DirectSolver {
                     .map_err(|e| SolverError::Singular(format!("{e:?}")))?;
                 Numeric::Lu(Box::new(lu))
             }
+        };
+        Ok(())
+    }
+
+    /// The storage of the last factor, emptied for the next one (so that two factors of a
+    /// large 3D system are never held at once).
+    fn take_values(&mut self) -> Vec<f64> {
+        let mut v = match std::mem::replace(&mut self.numeric, Numeric::None) {
+            Numeric::Cholesky(v) | Numeric::Lblt { values: v, .. } => v,
+            Numeric::None | Numeric::Lu(_) => Vec::new(),
+        };
+        v.clear();
+        v
+    }
+
+    /// Numeric factorisation of a symmetric, possibly indefinite `a` (upper triangle read):
+    /// Bunch-Kaufman LBL^T with 1x1 and 2x2 pivots chosen inside each supernode, on the
+    /// Cholesky analysis of `new` (same fill, about the cost of a Cholesky). It does not fail on
+    /// an indefinite matrix; a singular one shows as a non-finite or huge solution. With the
+    /// LU analysis this is the LU factorisation.
+    pub fn factor_indefinite(&mut self, a: &CscMatrix) -> Result<(), SolverError> {
+        if matches!(self.symbolic, Symbolic::Lu(_)) {
+            return self.factor(a);
+        }
+        let mut values = self.take_values();
+        let mat = view(self.n, &self.col_ptr, &self.row_idx, a);
+        let Symbolic::Cholesky(s) = &self.symbolic else {
+            unreachable!("LU analyses go to `factor` above")
+        };
+        values.resize(s.len_val(), 0.0);
+        let mut subdiag = vec![0.0; self.n];
+        let mut forward = vec![0usize; self.n];
+        let mut inverse = vec![0usize; self.n];
+        let par = faer::get_global_parallelism();
+        let mut mem = MemBuffer::new(
+            s.factorize_numeric_intranode_lblt_scratch::<f64>(par, Default::default()),
+        );
+        s.factorize_numeric_intranode_lblt::<f64>(
+            &mut values,
+            &mut subdiag,
+            &mut forward,
+            &mut inverse,
+            mat,
+            Side::Upper,
+            par,
+            MemStack::new(&mut mem),
+            Default::default(),
+        );
+        self.numeric = Numeric::Lblt {
+            values,
+            subdiag,
+            forward,
+            inverse,
         };
         Ok(())
     }
@@ -180,6 +248,25 @@ impl DirectSolver {
                 let par = faer::get_global_parallelism();
                 let mut mem = MemBuffer::new(s.solve_in_place_scratch::<f64>(1, par));
                 LltRef::new(s, values).solve_in_place_with_conj(
+                    Conj::No,
+                    rhs,
+                    par,
+                    MemStack::new(&mut mem),
+                );
+            }
+            (
+                Symbolic::Cholesky(s),
+                Numeric::Lblt {
+                    values,
+                    subdiag,
+                    forward,
+                    inverse,
+                },
+            ) => {
+                let par = faer::get_global_parallelism();
+                let mut mem = MemBuffer::new(s.solve_in_place_scratch::<f64>(1, par));
+                let perm = PermRef::new_checked(forward, inverse, self.n);
+                IntranodeLbltRef::new(s, values, subdiag, perm).solve_in_place_with_conj(
                     Conj::No,
                     rhs,
                     par,
@@ -224,6 +311,25 @@ mod tests {
         (a, els)
     }
 
+    /// max |A x - b|.
+    fn max_residual(a: &CscMatrix, x: &[f64], b: &[f64]) -> f64 {
+        let mut r = vec![0.0; b.len()];
+        a.mul_vec(x, &mut r);
+        r.iter()
+            .zip(b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    }
+
+    /// Check that Cholesky refuses `a`, solve A x = b by LBL^T and return max |A x - b|.
+    fn indefinite_solve(s: &mut DirectSolver, a: &CscMatrix, b: &[f64]) -> f64 {
+        assert!(s.factor(a).is_err(), "Cholesky of an indefinite matrix");
+        s.factor_indefinite(a).unwrap();
+        let mut x = b.to_vec();
+        s.solve(&mut x);
+        max_residual(a, &x, b)
+    }
+
     #[test]
     fn test_poisson_1d_linear_solution_is_exact() {
         // -u'' = 0 on a chain with u(0) = 0, u(L) = 1: u is linear in the node index.
@@ -253,14 +359,73 @@ mod tests {
         let mut s = DirectSolver::new(&a.pattern, Factorisation::Lu, FillOrdering::Amd).unwrap();
         s.factor(&a).unwrap();
         s.solve(&mut b);
-        let mut r = vec![0.0; 40];
-        a.mul_vec(&b, &mut r);
-        let err = r
-            .iter()
-            .zip(&rhs)
-            .map(|(x, y)| (x - y).abs())
-            .fold(0.0, f64::max);
+        let err = max_residual(&a, &b, &rhs);
         assert!(err < 1e-10, "residual {err}");
+    }
+
+    #[test]
+    fn test_lblt_solves_a_symmetric_indefinite_system_that_cholesky_refuses() {
+        // the chain's Laplacian shifted by -0.5 I has negative eigenvalues (its spectrum is in
+        // [0, 4]); with the ends held it is symmetric indefinite and nonsingular
+        let n = 60;
+        let (mut a, _) = chain(n, 0.0);
+        let p = a.pattern.clone();
+        for i in 0..n {
+            let pos = p.position(i, i).unwrap();
+            a.values[pos] -= 0.5;
+        }
+        let mut b: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+        a.constrain(0, 0.0, 1.0, &mut b);
+        a.constrain(n - 1, 0.0, 1.0, &mut b);
+        let rhs = b;
+        let mut s = DirectSolver::new(&p, Factorisation::Cholesky, FillOrdering::Amd).unwrap();
+        let err = indefinite_solve(&mut s, &a, &rhs);
+        assert!(err < 1e-10, "residual {err}");
+    }
+
+    #[test]
+    fn test_lblt_solves_an_indefinite_3d_grid_laplacian() {
+        // the graph Laplacian of a 14^3 grid (spectrum in [0, 12]) shifted by -0.7 I: large
+        // enough for faer's supernodal factorisation, where the pivoting is inside supernodes
+        let m = 14;
+        let id = |i: usize, j: usize, k: usize| (i * m + j) * m + k;
+        let mut edges = Vec::new();
+        for i in 0..m {
+            for j in 0..m {
+                for k in 0..m {
+                    if i + 1 < m {
+                        edges.push([id(i, j, k) as u32, id(i + 1, j, k) as u32]);
+                    }
+                    if j + 1 < m {
+                        edges.push([id(i, j, k) as u32, id(i, j + 1, k) as u32]);
+                    }
+                    if k + 1 < m {
+                        edges.push([id(i, j, k) as u32, id(i, j, k + 1) as u32]);
+                    }
+                }
+            }
+        }
+        let n = m * m * m;
+        let p = Arc::new(SparsityPattern::from_elements(
+            n,
+            1,
+            edges.iter().map(|e| &e[..]),
+        ));
+        let pos = ElementPositions::new(&p, 1, edges.iter().map(|e| &e[..]));
+        let mut a = CscMatrix::zeros(p.clone());
+        a.assemble(&pos, |_, out| out.copy_from_slice(&[1.0, -1.0, -1.0, 1.0]));
+        for i in 0..n {
+            a.values[p.position(i, i).unwrap()] -= 0.7;
+        }
+        let rhs: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut s = DirectSolver::new(&p, Factorisation::Cholesky, FillOrdering::Amd).unwrap();
+        assert!(
+            matches!(&s.symbolic, Symbolic::Cholesky(c)
+                if matches!(c.raw(), faer::sparse::linalg::cholesky::SymbolicCholeskyRaw::Supernodal(_))),
+            "the analysis is supernodal"
+        );
+        let err = indefinite_solve(&mut s, &a, &rhs);
+        assert!(err < 1e-9, "residual {err}");
     }
 
     #[test]
