@@ -409,10 +409,9 @@ fn materials(
 
 /// Newton's options of the stage. Tolerance 1e-4 of the force scale: on the PIARC at 4 kN at
 /// most about 11 N out of balance, 0.3 % of the wheel load, about 0.05 mm of deflection at its
-/// radial stiffness of about 200 N/mm. (The residual floor that once stalled tighter
-/// tolerances, and the 150 kPa runs, was the linear convergence of the stabilised tangent
-/// where the tangent is indefinite; `Tangent::Auto` now factorises it by LBL^T,
-/// docs/performance.md.)
+/// radial stiffness of about 200 N/mm. (The residual floor that stalled the 150 kPa runs was
+/// the linear convergence of the stabilised tangent where the tangent is indefinite;
+/// `Tangent::Auto` factorises it by LBL^T, docs/performance.md.)
 fn options(c: &CaseArgs) -> Options {
     Options {
         tolerance: 1e-4,

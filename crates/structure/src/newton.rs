@@ -507,15 +507,20 @@ impl<'m> Solver<'m> {
         for (d, v) in du.iter_mut().zip(r) {
             *d = -v;
         }
-        self.regularise_road(road);
-        self.constrain(fixed, du);
+        self.constrain(road, fixed, du);
         let t = Instant::now();
         let mut factored = self.linear.factor(&self.k);
+        self.timing.factor_s += t.elapsed().as_secs_f64();
         if factored.is_err() && self.options.tangent == Tangent::Auto {
             let rhs = du.to_vec();
+            let t = Instant::now();
             self.linear.factor_indefinite(&self.k)?;
+            self.timing.factor_s += t.elapsed().as_secs_f64();
             self.timing.factorisations += 1;
+            let t = Instant::now();
             self.linear.solve(du);
+            self.timing.solve_s += t.elapsed().as_secs_f64();
+            // accepted if it solves the system to 1e-8 (a singular tangent does not)
             let mut kx = vec![0.0; n];
             self.k.mul_vec(du, &mut kx);
             let err = kx
@@ -524,14 +529,12 @@ impl<'m> Solver<'m> {
                 .map(|(a, b)| (a - b).powi(2))
                 .sum::<f64>();
             let size = rhs.iter().map(|b| b * b).sum::<f64>();
-            self.timing.factor_s += t.elapsed().as_secs_f64();
             if err.is_finite() && err <= 1e-16 * size {
                 if self.options.verbose {
                     eprintln!("  tangent indefinite: LBL^T");
                 }
                 return Ok(true);
             }
-            du.copy_from_slice(&rhs);
         }
         let stabilise = matches!(
             self.options.tangent,
@@ -558,11 +561,11 @@ impl<'m> Solver<'m> {
             for (d, v) in du.iter_mut().zip(&r2) {
                 *d = -v;
             }
-            self.regularise_road(road);
-            self.constrain(fixed, du);
+            self.constrain(road, fixed, du);
+            let t = Instant::now();
             factored = self.linear.factor(&self.k);
+            self.timing.factor_s += t.elapsed().as_secs_f64();
         }
-        self.timing.factor_s += t.elapsed().as_secs_f64();
         if let Err(e) = factored {
             if self.options.verbose {
                 eprintln!("  factorisation failed: {e}");
@@ -576,25 +579,19 @@ impl<'m> Solver<'m> {
         Ok(true)
     }
 
-    /// Under load control the road's vertical dof is held by the active contact only; an
-    /// iterate that lifts the tire off the road would leave it singular. A tiny spring in the
-    /// matrix alone (not the residual) keeps the system regular without moving the converged
-    /// solution.
-    fn regularise_road(&mut self, road: Option<Road>) {
+    /// Move the prescribed dofs to their values in K du = rhs (unit-scaled rows). Under load
+    /// control the road's vertical dof is held by the active contact only, and an iterate that
+    /// lifts the tire off the road would leave it singular: a tiny spring in the matrix alone
+    /// (not the residual) keeps the system regular without moving the converged solution.
+    fn constrain(&mut self, road: Option<Road>, fixed: &[(usize, f64)], du: &mut [f64]) {
+        let diag = self.k.diagonal();
+        let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / diag.len() as f64;
         if let (Some(r), Some(Road::Force(_))) = (self.model().road_node(), road) {
             let d = 3 * r + 2;
-            let diag = self.k.diagonal();
-            let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / diag.len() as f64;
             if let Some(pos) = self.k.pattern.position(d, d) {
                 self.k.values[pos] += 1e-6 * scale.max(diag[d].abs());
             }
         }
-    }
-
-    /// Move the prescribed dofs to their values in K du = rhs (unit-scaled rows).
-    fn constrain(&mut self, fixed: &[(usize, f64)], du: &mut [f64]) {
-        let diag = self.k.diagonal();
-        let scale = diag.iter().map(|v| v.abs()).sum::<f64>() / diag.len() as f64;
         for &(d, v) in fixed {
             self.k.constrain(d, v - self.u[d], scale.max(1e-30), du);
         }

@@ -5,7 +5,7 @@
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
 use roadgrip_structure::meshgen::{graded, Grid, Side};
 use roadgrip_structure::model::{tributary_areas, Contact, FibreReference, Membrane, Model, Solid};
-use roadgrip_structure::newton::{Options, Road, Solver, Tangent, Target};
+use roadgrip_structure::newton::{Options, Road, SolveError, Solver, StepReport, Tangent, Target};
 use std::f64::consts::FRAC_PI_2;
 
 /// Solver options converged far below the tolerances of the comparisons.
@@ -251,18 +251,15 @@ fn test_inflated_neo_hookean_tube_finite_strain_matches_closed_form() {
     }
 }
 
-#[test]
-fn test_rebar_block_in_tension_matches_rule_of_mixtures() {
-    let (l, w, h) = (1.0, 0.5, 0.2);
+/// Length, width and height of the rebar block, m.
+const BLOCK: (f64, f64, f64) = (1.0, 0.5, 0.2);
+
+/// A block of 4 x 2 x 2 hex8 with a cord layer along x on the mid-plane z = h/2, held on its
+/// three symmetry planes x = 0, y = 0, z = 0 (the far end x = l is for the test to move).
+fn rebar_block(mat: NeoHooke, layer: FibreLayer) -> Model {
+    let (l, w, h) = BLOCK;
     let g = Grid::block([4, 2, 2], [l, w, h]);
-    let mat = NeoHooke::from_e_nu(3.0e6, 0.45);
     let mut m = hex_model(&g, mat);
-    // a cord layer along x on the mid-plane z = h/2
-    let layer = FibreLayer {
-        youngs_pa: 1.72e11,
-        area_m2: 0.2e-6,
-        spacing_m: 1.14e-3,
-    };
     m.layers = vec![layer];
     m.fibre_reference = FibreReference::Fixed([1.0, 0.0, 0.0]);
     for j in 0..g.nj {
@@ -275,20 +272,42 @@ fn test_rebar_block_in_tension_matches_rule_of_mixtures() {
             });
         }
     }
-    let eps = 1e-5;
     m.fix_where(&[0], |p| p[0] < 1e-12);
     m.fix_where(&[1], |p| p[1] < 1e-12);
     m.fix_where(&[2], |p| p[2] < 1e-12);
+    m
+}
+
+/// The x reaction on the block's far end x = l, N.
+fn end_reaction(m: &Model, s: &Solver) -> f64 {
+    let r = s.residual();
+    m.nodes_where(|p| p[0] > BLOCK.0 - 1e-12)
+        .iter()
+        .map(|&i| r[3 * i as usize])
+        .sum()
+}
+
+/// Steel cords of thesis Table 3.1 (E 172 GPa, 0.2 mm2 every 1.14 mm): E A / s = 3.0e7 N/m.
+fn stiff_cords() -> FibreLayer {
+    FibreLayer {
+        youngs_pa: 1.72e11,
+        area_m2: 0.2e-6,
+        spacing_m: 1.14e-3,
+    }
+}
+
+#[test]
+fn test_rebar_block_in_tension_matches_rule_of_mixtures() {
+    let (l, w, h) = BLOCK;
+    let mat = NeoHooke::from_e_nu(3.0e6, 0.45);
+    let layer = stiff_cords();
+    let mut m = rebar_block(mat, layer);
+    let eps = 1e-5;
     m.prescribe_where(0, |p| p[0] > l - 1e-12, |_| eps * l);
     m.dedup_fixed();
     let mut s = Solver::new(&m, tight()).unwrap();
     s.step("stretch", full_load(0.0)).unwrap();
-    let r = s.residual();
-    let force: f64 = m
-        .nodes_where(|p| p[0] > l - 1e-12)
-        .iter()
-        .map(|&i| r[3 * i as usize])
-        .sum();
+    let force = end_reaction(&m, &s);
     // rule of mixtures: F = eps (E_rubber w h + E_cord A / s w)
     let expect = eps * (mat.youngs() * w * h + layer.stiffness() * w);
     eprintln!("rebar block: F {force:.6} N vs rule of mixtures {expect:.6} N");
@@ -473,4 +492,94 @@ fn test_diverging_run_reports_step_load_and_residual_history() {
         "{err}"
     );
     assert!(err.contains("residual history"), "{err}");
+}
+
+/// The rebar block on a soft rubber (E = 0.3 MPa), compressed
+/// by `shortening` along its cords in one step by `tangent`: the reaction (N) and the step's
+/// convergence record, or the solver's error.
+fn compressed_rebar_block(
+    tangent: Tangent,
+    shortening: f64,
+) -> Result<(f64, StepReport), SolveError> {
+    let l = BLOCK.0;
+    let mut m = rebar_block(soft_rubber(), stiff_cords());
+    m.prescribe_where(0, |p| p[0] > l - 1e-12, |_| -shortening * l);
+    m.dedup_fixed();
+    let opts = Options {
+        tangent,
+        tolerance: 1e-11,
+        ..Options::default()
+    };
+    let mut s = Solver::new(&m, opts).unwrap();
+    let rep = s.step("compress", full_load(0.0))?;
+    let force = end_reaction(&m, &s);
+    Ok((force, rep))
+}
+
+fn soft_rubber() -> NeoHooke {
+    NeoHooke::from_e_nu(3.0e5, 0.45)
+}
+
+#[test]
+fn test_indefinite_tangent_keeps_newton_quadratic_with_lblt() {
+    // Stiff cords (E A / s = 3e7 N/m) in a soft block compressed by 10 % carry
+    // N = E A / s (lambda^2 - 1) / 2 = -2.9e6 N/m: their negative geometric stiffness makes the
+    // tangent indefinite (Cholesky fails). Tangent::Auto factorises it by LBL^T and converges
+    // in one increment, quadratically, to the homogeneous state; the stabilised tangent (the
+    // compressed cords' geometric term left out) does not.
+    let shortening = 0.1;
+    let (force, rep) = compressed_rebar_block(Tangent::Auto, shortening).unwrap();
+    let h = &rep.residuals[0];
+    eprintln!("LBL^T: {h:?}");
+    assert_eq!(rep.increments, 1, "cut-backs with LBL^T");
+    // every asymptotic pair squares the error, log e_(k+1) / log e_k > 1.8, down to the
+    // round-off of this model's residual (the unloaded block shows 8e-9 N, 1e-11 of the first
+    // equilibrium error)
+    let e: Vec<f64> = h[1..].iter().map(|r| r / h[1]).collect();
+    let floor = 10.0 * h[0] / h[1];
+    let pairs: Vec<f64> = e
+        .windows(2)
+        .filter(|w| w[0] < 1e-1 && w[1] > floor)
+        .map(|w| w[1].ln() / w[0].ln())
+        .collect();
+    assert!(
+        !pairs.is_empty() && pairs.iter().all(|&o| o > 1.8),
+        "orders {pairs:?}"
+    );
+    // closed form of the homogeneous state: lateral stretch mu from the rubber's zero lateral
+    // stress, G J^(-5/3) (mu^2 - lambda^2) / 3 + K (J - 1) = 0 with J = lambda mu^2; reaction
+    // = rubber sigma_11 mu^2 w h + cords N lambda w, sigma_11 = G J^(-5/3) (lambda^2 - mu^2)
+    let (lam, (_, w, hgt)) = (1.0 - shortening, BLOCK);
+    let rubber = soft_rubber();
+    let lateral = |mu: f64| {
+        let j = lam * mu * mu;
+        rubber.g * j.powf(-5.0 / 3.0) * (mu * mu - lam * lam) / 3.0 + rubber.k * (j - 1.0)
+    };
+    let (mut lo, mut hi) = (1.0, 1.5);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if lateral(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    let mu = 0.5 * (lo + hi);
+    let j = lam * mu * mu;
+    let sigma = rubber.g * j.powf(-5.0 / 3.0) * (lam * lam - mu * mu);
+    let n = stiff_cords().stiffness() * (lam * lam - 1.0) / 2.0;
+    let expect = sigma * mu * mu * w * hgt + n * lam * w;
+    eprintln!("compressed rebar block: reaction {force:.6} N, closed form {expect:.6} N");
+    assert!(
+        (force - expect).abs() <= 1e-6 * expect.abs(),
+        "{force} vs {expect}"
+    );
+    // the stabilised tangent fails this increment (and cuts back) or needs more iterations
+    match compressed_rebar_block(Tangent::AutoStabilised, shortening) {
+        Err(_) => {}
+        Ok((_, r)) => assert!(
+            r.increments > 1 || r.iterations > rep.iterations,
+            "the stabilised tangent did as well: {r:?}"
+        ),
+    }
 }
