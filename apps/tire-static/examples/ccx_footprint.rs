@@ -4,9 +4,10 @@
 //! road touches at roadgrip's inflated radius, run in ccx (timed), measured as roadgrip
 //! measures its own footprint, and compared load by load.
 //!
-//! `cargo run --release -p tire-static --example ccx_footprint -- --segments 24
-//!  --contact-arc-deg 40 --element-size 12mm --loads 1000,2000,2500,4000N
-//!  --displacement-control --through-deflection 20mm --hex C3D8 --out target/ccx_footprint`
+//! `cargo run --release -p tire-static --example ccx_footprint -- --segments 72
+//!  --element-size 16mm --hex C3D8 --roadgrip-volumetric per-point
+//!  --displacement-control --loads 1000,2000,3000,4000N --out target/ccx_footprint`
+//! (docs/validation.md: the 4 kN cross-check, 6 min).
 //!
 //! Without `--displacement-control` ccx's road is load-controlled to the one load of `--loads`.
 //! `--contact-arc-deg 360` (default) spaces the segments uniformly; a smaller arc grades them
@@ -15,7 +16,7 @@
 //! side.
 
 use clap::Parser;
-use roadgrip_fem::solid::NeoHooke;
+use roadgrip_fem::solid::{NeoHooke, Volumetric};
 use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_structure::ccx_deck::{DeckOptions, HexElement};
 use roadgrip_structure::ccx_footprint::ccx_footprint;
@@ -56,6 +57,10 @@ struct Args {
     /// ccx element of the hexahedra: C3D8I (incompatible modes) or C3D8 (fully integrated).
     #[arg(long, default_value = "C3D8I")]
     hex: String,
+    /// Where roadgrip evaluates the rubber's volumetric energy: mean-dilatation (the stage's
+    /// element) or per-point (fully integrated, like-for-like with ccx's C3D8).
+    #[arg(long, default_value = "mean-dilatation")]
+    roadgrip_volumetric: String,
     /// Threads for ccx and roadgrip.
     #[arg(long, default_value_t = 2)]
     threads: usize,
@@ -130,14 +135,20 @@ fn main() {
     .unwrap();
     let rubber = NeoHooke::from_g_nu(spec.rubber.shear_modulus_pa, spec.rubber.poisson);
     let mats = TireMaterials::from_mesh(&mesh, rubber);
-    let tm = TireModel::build(&mesh, &mats, &a.preset).unwrap();
+    let mut tm = TireModel::build(&mesh, &mats, &a.preset).unwrap();
+    tm.model.volumetric = match a.roadgrip_volumetric.as_str() {
+        "mean-dilatation" => Volumetric::MeanDilatation,
+        "per-point" => Volumetric::PerPoint,
+        v => panic!("--roadgrip-volumetric {v}: expected mean-dilatation or per-point"),
+    };
     let m = &tm.model;
     println!(
-        "{} ({} segments, {} mm, contact arc {} deg, ccx {}): {} nodes, {} solids, {} rebar membranes, {} unknowns; G = {:.3} MPa, K = {:.3} MPa; {:.0} kPa, {:.0} N",
+        "{} ({} segments, {} mm, contact arc {} deg, roadgrip {}, ccx {}): {} nodes, {} solids, {} rebar membranes, {} unknowns; G = {:.3} MPa, K = {:.3} MPa; {:.0} kPa, {:.0} N",
         a.preset,
         a.segments,
         1e3 * h,
         a.contact_arc_deg,
+        a.roadgrip_volumetric,
         a.hex,
         m.nodes.len(),
         m.solids.len(),

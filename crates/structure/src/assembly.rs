@@ -142,11 +142,11 @@ impl<'m> System<'m> {
                 let res = match m.solids[s] {
                     Solid::Hex(_) => {
                         let (x0, d) = self.gather_u::<8>(u, ids);
-                        solid_element::<Hex8, 8>(mat, &x0, &d, r, k)
+                        solid_element::<Hex8, 8>(mat, m.volumetric, &x0, &d, r, k)
                     }
                     Solid::Wedge(_) => {
                         let (x0, d) = self.gather_u::<6>(u, ids);
-                        solid_element::<Wedge6, 6>(mat, &x0, &d, r, k)
+                        solid_element::<Wedge6, 6>(mat, m.volumetric, &x0, &d, r, k)
                     }
                 };
                 res.map(|_| ()).map_err(|_| s)
@@ -317,11 +317,13 @@ impl<'m> System<'m> {
                 match m.solids[s] {
                     Solid::Hex(ids) => {
                         let (x0, d) = self.gather_u::<8>(u, &ids);
-                        solid_element::<Hex8, 8>(mat, &x0, &d, &mut [0.0; 24], None).ok()
+                        solid_element::<Hex8, 8>(mat, m.volumetric, &x0, &d, &mut [0.0; 24], None)
+                            .ok()
                     }
                     Solid::Wedge(ids) => {
                         let (x0, d) = self.gather_u::<6>(u, &ids);
-                        solid_element::<Wedge6, 6>(mat, &x0, &d, &mut [0.0; 18], None).ok()
+                        solid_element::<Wedge6, 6>(mat, m.volumetric, &x0, &d, &mut [0.0; 18], None)
+                            .ok()
                     }
                 }
             })

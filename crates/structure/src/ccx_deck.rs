@@ -80,7 +80,8 @@ pub struct DeckOptions {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HexElement {
     /// Fully integrated (2 x 2 x 2), no volumetric treatment: stiffer than roadgrip's hex8
-    /// in bending of nearly incompressible rubber on coarse meshes.
+    /// in bending of nearly incompressible rubber on coarse meshes; the partner of roadgrip's
+    /// hex8 with `Volumetric::PerPoint`.
     C3D8,
     /// Incompatible modes (Wilson-Taylor): free of shear locking, softer than roadgrip's
     /// hex8 in bending on coarse meshes.

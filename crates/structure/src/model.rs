@@ -4,7 +4,7 @@
 //! Unknowns are the nodal displacements, 3 per node (`3 node + component`), followed by the
 //! road's reference node (3 dofs, only the vertical one free) when the model has a road.
 
-use roadgrip_fem::solid::{FibreLayer, NeoHooke};
+use roadgrip_fem::solid::{FibreLayer, NeoHooke, Volumetric};
 
 /// A rubber element: its nodes (Abaqus order) and material index.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -117,6 +117,9 @@ pub struct Model {
     /// Prescribed dofs and their value at full load (the load factor scales them), m.
     pub fixed: Vec<(usize, f64)>,
     pub contact: Option<Contact>,
+    /// Where the solids' volumetric energy is evaluated (mean dilatation unless a cross-check
+    /// against a fully integrated element asks otherwise).
+    pub volumetric: Volumetric,
 }
 
 impl Model {
@@ -134,6 +137,7 @@ impl Model {
             pressure_faces: vec![],
             fixed: vec![],
             contact: None,
+            volumetric: Volumetric::MeanDilatation,
         }
     }
 

@@ -5,11 +5,14 @@
 //! criterion for the PIARC tire); inflated radius within 0.1 mm. Measured (roadgrip / ccx):
 //! deflection 6.639 / 6.389 mm (-3.8 %), area 20.13 / 19.95 cm2 (-0.9 %), 64 x 33 mm both.
 //! With ccx's fully integrated C3D8 the same case gives -9.0 % and -27 %: that element locks
-//! in the bending of the nearly incompressible wall. Skipped with a note when `ccx` is not on
-//! PATH.
+//! in the bending of the nearly incompressible wall. roadgrip's own fully integrated hex8
+//! (`Volumetric::PerPoint`, the volumetric energy at every Gauss point as in C3D8) gives 6.176
+//! mm against C3D8's 6.042 mm (-2.2 %): the pair is also checked, deflection within 5 % (the
+//! print, one or two node rows long on this mesh, is not). Skipped with a note when `ccx` is
+//! not on PATH.
 
-use roadgrip_fem::solid::NeoHooke;
-use roadgrip_structure::ccx_deck::DeckOptions;
+use roadgrip_fem::solid::{NeoHooke, Volumetric};
+use roadgrip_structure::ccx_deck::{DeckOptions, HexElement};
 use roadgrip_structure::ccx_footprint::ccx_footprint;
 use roadgrip_structure::ccx_results::have_ccx;
 use roadgrip_structure::footprint::{run_static, StaticCase};
@@ -46,20 +49,28 @@ fn test_ccx_toy_tire_footprint_matches_roadgrip() {
     let rg = res.points.last().unwrap();
     let dir = std::env::temp_dir().join(format!("roadgrip-ccx-toy-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let c = ccx_footprint(
-        &tm,
-        pressure,
-        &[load],
-        Some(res.inflated_radius_m),
-        None,
-        false,
-        &DeckOptions::default(),
-        &dir,
-        1,
-        |_| (),
-    )
-    .unwrap()
-    .remove(0);
+    // ccx from roadgrip's first touch, load-controlled to the wheel load
+    let ccx = |tm: &TireModel, touch: f64, hex_element| {
+        let opts = DeckOptions {
+            hex_element,
+            ..DeckOptions::default()
+        };
+        ccx_footprint(
+            tm,
+            pressure,
+            &[load],
+            Some(touch),
+            None,
+            false,
+            &opts,
+            &dir,
+            1,
+            |_| (),
+        )
+        .unwrap()
+        .remove(0)
+    };
+    let c = ccx(&tm, res.inflated_radius_m, HexElement::C3D8I);
     let d = |a: f64, b: f64| (b - a) / a;
     eprintln!(
         "toy tire {} unknowns: inflated radius {:.3} / {:.3} mm, deflection {:.3} / {:.3} mm ({:+.2} %), area {:.2} / {:.2} cm2 ({:+.2} %), length {:.0} / {:.0} mm, width {:.0} / {:.0} mm; roadgrip {rg_s:.2} s, ccx {:.2} s (+ {:.2} s inflation-only run)",
@@ -88,5 +99,22 @@ fn test_ccx_toy_tire_footprint_matches_roadgrip() {
         "deflection"
     );
     assert!(d(rg.area_m2, c.patch.area_m2).abs() < 0.05, "contact area");
+
+    // the like-for-like pair: roadgrip's fully integrated hex8 against ccx's C3D8
+    let mut tm = tm;
+    tm.model.volumetric = Volumetric::PerPoint;
+    let (res, _) = run_static(&tm, &case, |_| ()).map_err(|f| f.error).unwrap();
+    let rg = res.points.last().unwrap();
+    let c = ccx(&tm, res.inflated_radius_m, HexElement::C3D8);
+    eprintln!(
+        "per-point hex8 / ccx C3D8: deflection {:.3} / {:.3} mm ({:+.2} %)",
+        1e3 * rg.deflection_m,
+        1e3 * c.deflection_m,
+        100.0 * d(rg.deflection_m, c.deflection_m)
+    );
+    assert!(
+        d(rg.deflection_m, c.deflection_m).abs() < 0.05,
+        "deflection, per-point hex8 vs C3D8"
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }

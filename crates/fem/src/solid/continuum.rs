@@ -17,6 +17,12 @@
 //! with tau = mu_bar dev(b) the isochoric Kirchhoff stress (mu_bar = G J^(-2/3), b = F F^T),
 //! c = 2/3 mu_bar tr(b) (I_sym - 1/3 1 x 1) - 2/3 (tau x 1 + 1 x tau) its spatial tangent, and
 //! w0 = Gauss weight x det(dX/dxi). Cauchy stress sigma = tau / J + p 1 (Pa).
+//!
+//! [`Volumetric::PerPoint`] evaluates U at every Gauss point instead (the plain, fully
+//! integrated element, as CalculiX's C3D8 and C3D6): f_ai gains sum_gp p_q J_q dN_a/dx_i w0 with
+//! p_q = K (J_q - 1), and K_ai,bj gains sum_gp [K J_q^2 dN_a/dx_i dN_b/dx_j + p_q J_q (dN_a/dx_i
+//! dN_b/dx_j - dN_a/dx_j dN_b/dx_i)] w0. It locks for nearly incompressible rubber; it is the
+//! like-for-like partner of ccx's C3D8 in the cross-checks.
 
 use super::tensor::{det3, inv3, M3};
 use super::NeoHooke;
@@ -38,14 +44,25 @@ pub struct ElementStress {
 #[error("inverted element (det F <= 0 at a Gauss point, or J_bar <= 0)")]
 pub struct Inverted;
 
+/// Where the volumetric energy U(J) is evaluated.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Volumetric {
+    /// Once per element at the mean dilatation J_bar (locking-free; the default).
+    #[default]
+    MeanDilatation,
+    /// At every Gauss point (fully integrated; locks as J -> 1 is enforced pointwise).
+    PerPoint,
+}
+
 const MAX_GP: usize = 8;
 
 /// Internal force `f` (3N) and, if asked, the tangent `k` (3N x 3N row-major) of a solid
-/// element with reference nodes `x0` and nodal displacements `u` (m); F = I + sum_a u_a x
+/// element, its volumetric energy evaluated as `vol` says, with reference nodes `x0` and nodal displacements `u` (m); F = I + sum_a u_a x
 /// dN_a/dX is formed from the displacements, which keeps small strains free of the round-off
 /// of x0 + u. Forces in N, stiffness N/m.
 pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     mat: &NeoHooke,
+    vol: Volumetric,
     x0: &[[f64; 3]; N],
     u: &[[f64; 3]; N],
     f: &mut [f64],
@@ -100,9 +117,15 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     }
     let p = mat.k * (j_bar - 1.0);
     f.iter_mut().for_each(|x| *x = 0.0);
+    // dv/dx (mean dilatation) and the volumetric force sum_gp p_q J_q dN/dx w0
     let mut gv = [[0.0f64; 3]; N];
+    let mut fv = [[0.0f64; 3]; N];
     let mut sigma = [[0.0f64; 3]; 3];
-    let mut energy = v0 * 0.5 * mat.k * (j_bar - 1.0).powi(2);
+    let mut pv = 0.0; // sum_gp p_q J_q w0: the mean pressure times v
+    let mut energy = match vol {
+        Volumetric::MeanDilatation => v0 * 0.5 * mat.k * (j_bar - 1.0).powi(2),
+        Volumetric::PerPoint => 0.0,
+    };
     let mut k = k;
     if let Some(k) = k.as_deref_mut() {
         k.iter_mut().for_each(|x| *x = 0.0);
@@ -111,6 +134,14 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     for q in 0..ng {
         let b = &bmat[q];
         let jf = jac[q];
+        let pq = match vol {
+            Volumetric::MeanDilatation => p,
+            Volumetric::PerPoint => {
+                energy += 0.5 * mat.k * (jf - 1.0).powi(2) * w0[q];
+                mat.k * (jf - 1.0)
+            }
+        };
+        pv += pq * jf * w0[q];
         let trb = b[0][0] + b[1][1] + b[2][2];
         let mu = mat.g * jf.powf(-2.0 / 3.0);
         let mut tau: M3 = [[0.0; 3]; 3];
@@ -132,6 +163,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
                 let t: f64 = (0..3).map(|j| tau[i][j] * g[a][j]).sum();
                 f[3 * a + i] += t * w;
                 gv[a][i] += jf * g[a][i] * w;
+                fv[a][i] += pq * jf * g[a][i] * w;
             }
         }
         if let Some(k) = k.as_deref_mut() {
@@ -159,7 +191,10 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
                                 v += geo;
                             }
                             // volumetric geometric term p J (ga_i gb_j - ga_j gb_i)
-                            v += p * jf * (ga[i] * gb[j] - ga[j] * gb[i]);
+                            v += pq * jf * (ga[i] * gb[j] - ga[j] * gb[i]);
+                            if vol == Volumetric::PerPoint {
+                                v += mat.k * jf * jf * ga[i] * gb[j];
+                            }
                             k[(3 * a + i) * n3 + 3 * bb + j] += v * w;
                         }
                     }
@@ -169,10 +204,10 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     }
     for a in 0..N {
         for i in 0..3 {
-            f[3 * a + i] += p * gv[a][i];
+            f[3 * a + i] += fv[a][i];
         }
     }
-    if let Some(k) = k {
+    if let (Some(k), Volumetric::MeanDilatation) = (k, vol) {
         let kv = mat.k / v0;
         for a in 0..N {
             for i in 0..3 {
@@ -189,7 +224,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
         .iter()
         .enumerate()
     {
-        cauchy[c] = sigma[*i][*j] / v + if i == j { p } else { 0.0 };
+        cauchy[c] = (sigma[*i][*j] + if i == j { pv } else { 0.0 }) / v;
     }
     Ok(ElementStress {
         cauchy,
@@ -229,13 +264,13 @@ pub(crate) mod tests {
         })
     }
 
-    fn fd_check<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N]) {
+    fn fd_check<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N], vol: Volumetric) {
         let mat = NeoHooke { g: 1.0e6, k: 5.0e7 };
         let x = deform(x0, 1.0);
         let n3 = 3 * N;
         let mut f = vec![0.0; n3];
         let mut k = vec![0.0; n3 * n3];
-        let st = solid_element::<E, N>(&mat, x0, &x, &mut f, Some(&mut k)).unwrap();
+        let st = solid_element::<E, N>(&mat, vol, x0, &x, &mut f, Some(&mut k)).unwrap();
         let h = 1e-7;
         let mut fp = vec![0.0; n3];
         let mut fm = vec![0.0; n3];
@@ -245,10 +280,10 @@ pub(crate) mod tests {
             for j in 0..3 {
                 let mut xp = x;
                 xp[b][j] += h;
-                let ep = solid_element::<E, N>(&mat, x0, &xp, &mut fp, None).unwrap();
+                let ep = solid_element::<E, N>(&mat, vol, x0, &xp, &mut fp, None).unwrap();
                 let mut xm = x;
                 xm[b][j] -= h;
-                let em = solid_element::<E, N>(&mat, x0, &xm, &mut fm, None).unwrap();
+                let em = solid_element::<E, N>(&mat, vol, x0, &xm, &mut fm, None).unwrap();
                 // the force is the gradient of the energy
                 let fd_e = (ep.energy - em.energy) / (2.0 * h);
                 assert!(
@@ -272,14 +307,16 @@ pub(crate) mod tests {
 
     #[test]
     fn test_hex8_tangent_matches_finite_differences_of_the_force() {
-        fd_check::<Hex8, 8>(&distorted_hex());
+        fd_check::<Hex8, 8>(&distorted_hex(), Volumetric::MeanDilatation);
+        fd_check::<Hex8, 8>(&distorted_hex(), Volumetric::PerPoint);
     }
 
     #[test]
     fn test_wedge6_tangent_matches_finite_differences_of_the_force() {
         let h = distorted_hex();
         let w = [h[0], h[1], h[3], h[4], h[5], h[7]];
-        fd_check::<Wedge6, 6>(&w);
+        fd_check::<Wedge6, 6>(&w, Volumetric::MeanDilatation);
+        fd_check::<Wedge6, 6>(&w, Volumetric::PerPoint);
     }
 
     #[test]
@@ -319,15 +356,17 @@ pub(crate) mod tests {
         let mat = NeoHooke { g: 1.0e6, k: 1.0e9 };
         let mut f = vec![0.0; 24];
         let u: [[f64; 3]; 8] = std::array::from_fn(|a| std::array::from_fn(|i| x[a][i] - x0[a][i]));
-        let st = solid_element::<Hex8, 8>(&mat, &x0, &u, &mut f, None).unwrap();
-        // stresses relative to G: zero to round-off
-        assert!(
-            st.cauchy.iter().all(|s| s.abs() < 1e-6 * mat.g),
-            "{:?}",
-            st.cauchy
-        );
-        assert!(f.iter().all(|v| v.abs() < 1e-6 * mat.g), "{f:?}");
-        assert!((st.j_bar - 1.0).abs() < 1e-12);
+        for vol in [Volumetric::MeanDilatation, Volumetric::PerPoint] {
+            let st = solid_element::<Hex8, 8>(&mat, vol, &x0, &u, &mut f, None).unwrap();
+            // stresses relative to G: zero to round-off
+            assert!(
+                st.cauchy.iter().all(|s| s.abs() < 1e-6 * mat.g),
+                "{vol:?}: {:?}",
+                st.cauchy
+            );
+            assert!(f.iter().all(|v| v.abs() < 1e-6 * mat.g), "{vol:?}: {f:?}");
+            assert!((st.j_bar - 1.0).abs() < 1e-12);
+        }
     }
 
     #[test]
@@ -339,7 +378,7 @@ pub(crate) mod tests {
         let mut f = vec![0.0; 24];
         let mat = NeoHooke { g: 1.0, k: 10.0 };
         assert_eq!(
-            solid_element::<Hex8, 8>(&mat, &x0, &x, &mut f, None),
+            solid_element::<Hex8, 8>(&mat, Volumetric::MeanDilatation, &x0, &x, &mut f, None),
             Err(Inverted)
         );
     }

@@ -11,7 +11,7 @@ pub mod membrane;
 pub mod neo_hooke;
 pub mod tensor;
 
-pub use continuum::{solid_element, ElementStress, Inverted};
+pub use continuum::{solid_element, ElementStress, Inverted, Volumetric};
 pub use follower::pressure_face;
 pub use membrane::{fibre_direction, fibre_membrane, surface_basis, FibreLayer};
 pub use neo_hooke::NeoHooke;
