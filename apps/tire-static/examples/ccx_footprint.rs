@@ -59,7 +59,7 @@ struct Args {
     hex: String,
     /// Where roadgrip evaluates the rubber's volumetric energy: mean-dilatation (the stage's
     /// element) or per-point (fully integrated, like-for-like with ccx's C3D8).
-    #[arg(long, default_value = "mean-dilatation")]
+    #[arg(long, default_value = "mean-dilatation", value_parser = ["mean-dilatation", "per-point"])]
     roadgrip_volumetric: String,
     /// Threads for ccx and roadgrip.
     #[arg(long, default_value_t = 2)]
@@ -137,9 +137,8 @@ fn main() {
     let mats = TireMaterials::from_mesh(&mesh, rubber);
     let mut tm = TireModel::build(&mesh, &mats, &a.preset).unwrap();
     tm.model.volumetric = match a.roadgrip_volumetric.as_str() {
-        "mean-dilatation" => Volumetric::MeanDilatation,
         "per-point" => Volumetric::PerPoint,
-        v => panic!("--roadgrip-volumetric {v}: expected mean-dilatation or per-point"),
+        _ => Volumetric::MeanDilatation,
     };
     let m = &tm.model;
     println!(

@@ -57,9 +57,9 @@ pub enum Volumetric {
 const MAX_GP: usize = 8;
 
 /// Internal force `f` (3N) and, if asked, the tangent `k` (3N x 3N row-major) of a solid
-/// element, its volumetric energy evaluated as `vol` says, with reference nodes `x0` and nodal displacements `u` (m); F = I + sum_a u_a x
-/// dN_a/dX is formed from the displacements, which keeps small strains free of the round-off
-/// of x0 + u. Forces in N, stiffness N/m.
+/// element with reference nodes `x0` and nodal displacements `u` (m), its volumetric energy
+/// evaluated as `vol` says; F = I + sum_a u_a x dN_a/dX is formed from the displacements,
+/// which keeps small strains free of the round-off of x0 + u. Forces in N, stiffness N/m.
 pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     mat: &NeoHooke,
     vol: Volumetric,
@@ -142,6 +142,11 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
             }
         };
         pv += pq * jf * w0[q];
+        // the per-point rank-one term K J^2 (mean dilatation adds K / V0 dv dv after the loop)
+        let kj2 = match vol {
+            Volumetric::MeanDilatation => 0.0,
+            Volumetric::PerPoint => mat.k * jf * jf,
+        };
         let trb = b[0][0] + b[1][1] + b[2][2];
         let mu = mat.g * jf.powf(-2.0 / 3.0);
         let mut tau: M3 = [[0.0; 3]; 3];
@@ -191,10 +196,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
                                 v += geo;
                             }
                             // volumetric geometric term p J (ga_i gb_j - ga_j gb_i)
-                            v += pq * jf * (ga[i] * gb[j] - ga[j] * gb[i]);
-                            if vol == Volumetric::PerPoint {
-                                v += mat.k * jf * jf * ga[i] * gb[j];
-                            }
+                            v += pq * jf * (ga[i] * gb[j] - ga[j] * gb[i]) + kj2 * ga[i] * gb[j];
                             k[(3 * a + i) * n3 + 3 * bb + j] += v * w;
                         }
                     }
