@@ -9,6 +9,7 @@ use crate::fit::{FitOptions, GInf, Method};
 use crate::outputs::POISSON_TABLE_3_1;
 use crate::stage::{run_stage, Input, Outcome, StageOptions};
 use crate::synth::{synthetic_csv, SynthArgs};
+use crate::synth_dma::{dma_csv, SynthDmaArgs};
 use roadgrip_state::summary::Summary;
 use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_state::StateError;
@@ -70,6 +71,8 @@ pub struct Args {
 pub enum Command {
     /// Write the synthetic DSR data set (thesis Table 2.1 terms, stated WLF, seeded noise).
     Synth(SynthArgs),
+    /// Write the DMA-like tensile set through the glass transition (seeded; see synth_dma).
+    SynthDma(SynthDmaArgs),
 }
 
 /// A temperature option: a bare number is degC, else a quantity with unit.
@@ -203,19 +206,25 @@ pub fn run_outcome(args: &Args) -> Result<(Outcome, PathBuf), Error> {
 /// Run the command line: the fit (or the synthetic-data generator); returns the headline
 /// results. Prints nothing.
 pub fn run(args: &Args) -> Result<Summary, Error> {
-    if let Some(Command::Synth(s)) = &args.command {
-        return synth(s);
+    match &args.command {
+        Some(Command::Synth(s)) => return synth(s),
+        Some(Command::SynthDma(s)) => return synth_dma(s),
+        None => {}
     }
     Ok(run_outcome(args)?.0.summary)
 }
 
 /// Run and print the one-screen summary (what the binaries do).
 pub fn run_and_print(args: &Args) -> Result<Summary, Error> {
-    if let Some(Command::Synth(s)) = &args.command {
-        let summary = synth(s)?;
+    let written = match &args.command {
+        Some(Command::Synth(s)) => Some(("synth", &s.out, synth(s)?)),
+        Some(Command::SynthDma(s)) => Some(("synth-dma", &s.out, synth_dma(s)?)),
+        None => None,
+    };
+    if let Some((name, out, summary)) = written {
         print!(
-            "prony-fit synth: wrote {}\n{}",
-            s.out.display(),
+            "prony-fit {name}: wrote {}\n{}",
+            out.display(),
             summary.to_screen()
         );
         return Ok(summary);
@@ -232,10 +241,18 @@ fn synth(s: &SynthArgs) -> Result<Summary, Error> {
             "needs --t-step > 0, --t-max >= --t-min, --points >= 2, --noise >= 0",
         ));
     }
-    let text = synthetic_csv(s);
-    roadgrip_state::atomic::write_atomic(&s.out, text.as_bytes())?;
+    write_synthetic(&s.out, &synthetic_csv(s), 1)
+}
+
+fn synth_dma(s: &SynthDmaArgs) -> Result<Summary, Error> {
+    write_synthetic(&s.out, &dma_csv(s.seed), 2)
+}
+
+/// Write a generated data set; `header_rows` is the number of header rows after the comments.
+fn write_synthetic(out: &Path, text: &str, header_rows: usize) -> Result<Summary, Error> {
+    roadgrip_state::atomic::write_atomic(out, text.as_bytes())?;
     let mut summary = Summary::new();
-    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - 1;
+    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - header_rows;
     summary.num("n_points", rows as f64, "-");
     Ok(summary)
 }

@@ -30,6 +30,7 @@ pub mod shifting;
 pub mod stage;
 pub mod staged;
 pub mod synth;
+pub mod synth_dma;
 pub mod terms;
 pub mod wlf_fit;
 
