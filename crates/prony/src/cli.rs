@@ -1,7 +1,8 @@
 //! The command line of `prony-fit` (and of `roadgrip prony-fit`):
 //! `prony-fit INPUT.csv --out DIR [--modulus shear|tensile] [--poisson NU] [--tref C]
-//! [--shift-factors FILE] [--method nnls|staged] [--terms N] [--max-temp C] [--no-plots]`,
-//! and `prony-fit synth --out FILE` that regenerates the synthetic data set.
+//! [--shift-factors FILE] [--method nnls|staged] [--terms N] [--max-terms N] [--wlf-c2 K]
+//! [--max-temp C] [--no-plots]`, and `prony-fit synth --out FILE` / `prony-fit synth-dma --out
+//! FILE` that regenerate the synthetic data sets.
 
 use crate::csv_input::ModulusKind;
 use crate::error::Error;
@@ -10,6 +11,7 @@ use crate::outputs::POISSON_TABLE_3_1;
 use crate::stage::{run_stage, Input, Outcome, StageOptions};
 use crate::synth::{synthetic_csv, SynthArgs};
 use crate::synth_dma::{dma_csv, SynthDmaArgs};
+use crate::wlf_fit::C2_RANGE_K;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_state::StateError;
@@ -50,6 +52,12 @@ pub struct Args {
     /// Number of terms of the staged method.
     #[arg(long, default_value_t = 4)]
     pub terms: usize,
+    /// Most Prony terms (nnls method); default: one per decade of the reduced-time window.
+    #[arg(long)]
+    pub max_terms: Option<usize>,
+    /// Fix the WLF c2 (K) instead of fitting it, e.g. where two isotherms cannot determine it.
+    #[arg(long)]
+    pub wlf_c2: Option<String>,
     /// Drop isotherms above this temperature (140, 140C).
     #[arg(long, allow_hyphen_values = true)]
     pub max_temp: Option<String>,
@@ -83,6 +91,25 @@ fn temperature(option: &str, text: &str) -> Result<f64, Error> {
     parse_quantity(text, Dimension::TemperatureC).map_err(|e| Error::option(option, e.to_string()))
 }
 
+/// `--wlf-c2`: a temperature difference in K (`60`, `60K`) inside the physical range.
+fn wlf_c2(text: &str) -> Result<f64, Error> {
+    let t = text.trim();
+    let v: f64 = t
+        .strip_suffix('K')
+        .unwrap_or(t)
+        .trim()
+        .parse()
+        .map_err(|_| Error::option("--wlf-c2", format!("not a number of kelvin: \"{text}\"")))?;
+    let (lo, hi) = C2_RANGE_K;
+    if !(lo..=hi).contains(&v) {
+        return Err(Error::option(
+            "--wlf-c2",
+            format!("must lie in the physical range {lo} .. {hi} K, found {v}"),
+        ));
+    }
+    Ok(v)
+}
+
 impl Args {
     /// Stage options from the command line; impossible values are refused here.
     pub fn stage_options(&self) -> Result<StageOptions, Error> {
@@ -99,6 +126,21 @@ impl Args {
                 format!("must be 1 .. 40, found {}", self.terms),
             ));
         }
+        if let Some(n) = self.max_terms {
+            if n == 0 || n > 40 {
+                return Err(Error::option(
+                    "--max-terms",
+                    format!("must be 1 .. 40, found {n}"),
+                ));
+            }
+            if self.method == Method::Staged && self.terms > n {
+                return Err(Error::option(
+                    "--max-terms",
+                    format!("{n} is below --terms {} of the staged method", self.terms),
+                ));
+            }
+        }
+        let wlf_c2_k = self.wlf_c2.as_deref().map(wlf_c2).transpose()?;
         let g_inf = if self.g_inf.trim() == "regression" {
             GInf::Regression
         } else {
@@ -140,6 +182,12 @@ impl Args {
         if let Some(t) = &self.max_temp {
             parameters.push(("max_temp".into(), t.clone()));
         }
+        if let Some(n) = self.max_terms {
+            parameters.push(("max_terms".into(), n.to_string()));
+        }
+        if let Some(c2) = &self.wlf_c2 {
+            parameters.push(("wlf_c2".into(), c2.clone()));
+        }
         Ok(StageOptions {
             modulus: self.modulus,
             poisson,
@@ -152,6 +200,8 @@ impl Args {
                 g_inf,
                 shift_factors: None,
                 max_temp_c,
+                max_terms: self.max_terms,
+                wlf_c2_k,
             },
             material_name: self.name.clone(),
             plots: !self.no_plots,

@@ -10,7 +10,10 @@
 //! Lines starting with `#` are comments. Every value is converted to SI (rad/s, Pa, degC, rad);
 //! a tensile modulus becomes a shear modulus by G = E / (2 (1 + nu)).
 
+use crate::delimited::{content_lines, Dialect};
 use crate::error::Error;
+pub use crate::grouping::Grouping;
+use crate::grouping::{group, Point};
 use crate::isotherm::Isotherm;
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -22,15 +25,6 @@ pub enum ModulusKind {
     Shear,
     /// tensile (Young's) modulus E (a dynamic mechanical analyser, DMA)
     Tensile,
-}
-
-/// How the points were grouped into isotherms.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Grouping {
-    /// by the `set` column
-    SetColumn,
-    /// by temperature within a tolerance
-    Temperature,
 }
 
 /// Options of reading.
@@ -51,6 +45,9 @@ pub struct Reading {
     pub isotherms: Vec<Isotherm>,
     pub modulus: ModulusKind,
     pub grouping: Grouping,
+    /// What the grouping joined that the file did not mark as one isotherm (sweeps at
+    /// temperatures apart joined by the tolerance, sets at one temperature), for the report.
+    pub merges: Vec<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -182,44 +179,18 @@ struct Column {
     unit: Unit,
 }
 
-fn is_number(s: &str) -> bool {
-    s.trim().parse::<f64>().is_ok()
-}
-
-/// Split a CSV line into trimmed cells (quotes around a cell are removed).
-fn cells(line: &str) -> Vec<&str> {
-    line.split(',')
-        .map(|c| c.trim().trim_matches('"').trim())
-        .collect()
-}
-
-/// One point in SI, with the line it came from.
-struct Point {
-    temperature_c: f64,
-    omega: f64,
-    storage: f64,
-    loss: f64,
-    set: Option<String>,
-}
-
 /// Read the isotherms of `text`; `file` names it in errors.
 pub fn read_isotherms(file: &str, text: &str, opts: &ReadOptions) -> Result<Reading, Error> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l))
-        .filter(|(_, l)| {
-            let t = l.trim();
-            !t.is_empty() && !t.starts_with('#')
-        })
-        .peekable();
+    let mut lines = content_lines(text).peekable();
     let (head_line, head) = lines
         .next()
         .ok_or_else(|| Error::data(file, "no header row (the file is empty)"))?;
+    let dialect = Dialect::of_header(head);
     let mut columns = Vec::new();
     let mut tensile_names = Vec::new();
     let mut seen: HashMap<Role, String> = HashMap::new();
-    for name in cells(head) {
+    for name in dialect.cells(head) {
+        let name = name.as_str();
         let (role, unit, tensile) = classify(name).ok_or_else(|| {
             Error::cell(
                 file,
@@ -247,10 +218,10 @@ pub fn read_isotherms(file: &str, text: &str, opts: &ReadOptions) -> Result<Read
     }
     // A second header row of units (every cell non-numeric).
     if let Some(&(units_line, row)) = lines.peek() {
-        let units = cells(row);
-        if units.len() == columns.len() && units.iter().all(|u| !is_number(u)) {
+        let units = dialect.cells(row);
+        if units.len() <= columns.len() && units.iter().all(|u| dialect.number(u).is_none()) {
             lines.next();
-            for (col, token) in columns.iter_mut().zip(units) {
+            for (col, token) in columns.iter_mut().zip(&units) {
                 let unit = parse_unit(token).ok_or_else(|| {
                     Error::cell(
                         file,
@@ -331,7 +302,7 @@ pub fn read_isotherms(file: &str, text: &str, opts: &ReadOptions) -> Result<Read
 
     let mut points = Vec::new();
     for (line, row) in lines {
-        let values = cells(row);
+        let values = dialect.cells(row);
         if values.len() != columns.len() {
             return Err(Error::cell(
                 file,
@@ -345,6 +316,7 @@ pub fn read_isotherms(file: &str, text: &str, opts: &ReadOptions) -> Result<Read
             ));
         }
         let mut p = Point {
+            line,
             temperature_c: 0.0,
             omega: 0.0,
             storage: 0.0,
@@ -352,18 +324,14 @@ pub fn read_isotherms(file: &str, text: &str, opts: &ReadOptions) -> Result<Read
             set: None,
         };
         let (mut complex, mut phase) = (0.0, 0.0);
-        for (col, cell) in columns.iter().zip(values) {
+        for (col, cell) in columns.iter().zip(&values) {
             if col.role == Role::Set {
                 p.set = Some(cell.to_string());
                 continue;
             }
-            let v: f64 = cell
-                .parse()
-                .ok()
-                .filter(|v: &f64| v.is_finite())
-                .ok_or_else(|| {
-                    Error::cell(file, line, &col.name, format!("not a number: \"{cell}\""))
-                })?;
+            let v: f64 = dialect.number(cell).ok_or_else(|| {
+                Error::cell(file, line, &col.name, format!("not a number: \"{cell}\""))
+            })?;
             let bad = |problem: &str| {
                 Error::cell(file, line, &col.name, format!("{problem}, found {cell}"))
             };
@@ -430,76 +398,27 @@ pub fn read_isotherms(file: &str, text: &str, opts: &ReadOptions) -> Result<Read
     } else {
         Grouping::Temperature
     };
-    let isotherms = group(points, grouping, opts.temperature_tolerance_c);
+    let grouped = group(file, points, grouping, opts.temperature_tolerance_c)?;
     Ok(Reading {
-        isotherms,
+        isotherms: grouped.isotherms,
         modulus,
         grouping,
+        merges: grouped.merges,
     })
 }
 
-/// Group points into isotherms (by set label, or by temperature: a new isotherm starts where
-/// the sorted temperatures jump by more than `tol_c`), each sorted by frequency, the isotherms
-/// sorted by temperature.
-fn group(mut points: Vec<Point>, grouping: Grouping, tol_c: f64) -> Vec<Isotherm> {
-    let mut groups: Vec<Vec<Point>> = Vec::new();
-    match grouping {
-        Grouping::SetColumn => {
-            let mut index: HashMap<String, usize> = HashMap::new();
-            for p in points {
-                let key = p.set.clone().unwrap_or_default();
-                let i = *index.entry(key).or_insert_with(|| {
-                    groups.push(Vec::new());
-                    groups.len() - 1
-                });
-                groups[i].push(p);
-            }
-        }
-        Grouping::Temperature => {
-            points.sort_by(|a, b| a.temperature_c.total_cmp(&b.temperature_c));
-            let mut last = f64::NEG_INFINITY;
-            for p in points {
-                if p.temperature_c - last > tol_c || groups.is_empty() {
-                    groups.push(Vec::new());
-                }
-                last = p.temperature_c;
-                groups.last_mut().expect("a group exists").push(p);
-            }
-        }
-    }
-    let mut isotherms: Vec<Isotherm> = groups
-        .into_iter()
-        .map(|g| {
-            let n = g.len() as f64;
-            let mut iso = Isotherm {
-                temperature_c: g.iter().map(|p| p.temperature_c).sum::<f64>() / n,
-                omega: g.iter().map(|p| p.omega).collect(),
-                storage: g.iter().map(|p| p.storage).collect(),
-                loss: g.iter().map(|p| p.loss).collect(),
-            };
-            iso.sort();
-            iso
-        })
-        .collect();
-    isotherms.sort_by(|a, b| a.temperature_c.total_cmp(&b.temperature_c));
-    isotherms
-}
+/// Shift-factor rows closer than this (degC) are one temperature.
+pub const SAME_TEMPERATURE_C: f64 = 0.01;
 
 /// Read a shift-factor file: a header naming the temperature (`T` or `temperature_c`) and the
 /// shift (`log_aT` or `log10_aT`), then rows; returns (degC, log10 aT) sorted by temperature.
 pub fn read_shift_factors(file: &str, text: &str) -> Result<Vec<(f64, f64)>, Error> {
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l))
-        .filter(|(_, l)| {
-            let t = l.trim();
-            !t.is_empty() && !t.starts_with('#')
-        });
+    let mut lines = content_lines(text);
     let (head_line, head) = lines
         .next()
         .ok_or_else(|| Error::data(file, "no header row (the file is empty)"))?;
-    let names = cells(head);
+    let dialect = Dialect::of_header(head);
+    let names = dialect.cells(head);
     let mut t_col = None;
     let mut a_col = None;
     let mut kelvin = false;
@@ -531,24 +450,33 @@ pub fn read_shift_factors(file: &str, text: &str) -> Result<Vec<(f64, f64)>, Err
     };
     let mut out = Vec::new();
     for (line, row) in lines {
-        let values = cells(row);
+        let values = dialect.cells(row);
         let get = |c: usize| -> Result<f64, Error> {
-            let cell = values.get(c).copied().unwrap_or("");
-            cell.parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| {
-                    Error::cell(file, line, names[c], format!("not a number: \"{cell}\""))
-                })
+            let cell = values.get(c).map_or("", String::as_str);
+            dialect.number(cell).ok_or_else(|| {
+                Error::cell(file, line, &names[c], format!("not a number: \"{cell}\""))
+            })
         };
         let t = get(tc)?;
-        out.push((if kelvin { t - 273.15 } else { t }, get(ac)?));
+        out.push((if kelvin { t - 273.15 } else { t }, get(ac)?, line));
     }
     if out.is_empty() {
         return Err(Error::data(file, "no shift factors after the header"));
     }
     out.sort_by(|a, b| a.0.total_cmp(&b.0));
-    Ok(out)
+    for w in out.windows(2) {
+        let ((ta, va, la), (tb, vb, lb)) = (w[0], w[1]);
+        if tb - ta < SAME_TEMPERATURE_C {
+            let (first, second) = (la.min(lb), la.max(lb));
+            return Err(Error::data(
+                file,
+                format!(
+                    "lines {first} and {second}: two shift factors for one temperature                      ({ta} C: {va} and {tb} C: {vb}); give each temperature once"
+                ),
+            ));
+        }
+    }
+    Ok(out.into_iter().map(|(t, v, _)| (t, v)).collect())
 }
 
 #[cfg(test)]

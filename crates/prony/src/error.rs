@@ -42,6 +42,18 @@ impl Error {
         }
     }
 
+    /// The same error with `notes` appended to a data problem (what the reading joined, which
+    /// may explain why the data cannot be fitted).
+    pub(crate) fn noting(self, notes: &[String]) -> Self {
+        match self {
+            Error::Data { file, problem } if !notes.is_empty() => Error::Data {
+                file,
+                problem: format!("{problem}; note: {}", notes.join("; ")),
+            },
+            other => other,
+        }
+    }
+
     pub(crate) fn option(option: &str, problem: impl Into<String>) -> Self {
         Error::Option {
             option: option.to_string(),

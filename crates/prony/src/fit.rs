@@ -17,9 +17,9 @@ use crate::reshift::reshift;
 use crate::shifting::{anchor_at_reference, interpolate, pairwise_shifts};
 use crate::staged::staged;
 use crate::terms::{
-    absorb_slow_terms, merge_equal_times, prune_dead_terms, refine_at_shifts, tau_bounds,
+    absorb_slow_terms, cap_terms, merge_equal_times, prune_dead_terms, refine_at_shifts, tau_bounds,
 };
-use crate::wlf_fit::{c2_lower_bound, fit_wlf, fit_wlf_with_offset};
+use crate::wlf_fit::{fit_wlf, fit_wlf_with_offset, WlfRange, C1_RANGE, C2_RANGE_K};
 use roadgrip_state::material::Wlf;
 
 /// Fewest points an isotherm must have.
@@ -70,6 +70,18 @@ pub struct FitOptions {
     pub shift_factors: Option<(String, Vec<(f64, f64)>)>,
     /// Isotherms above this temperature are dropped, degC.
     pub max_temp_c: Option<f64>,
+    /// Most Prony terms of the NNLS method; `None`: one per decade of the reduced-time window
+    /// the data cover ([`default_max_terms`]).
+    pub max_terms: Option<usize>,
+    /// c2 of the WLF fixed at this value (K) on request; `None`: fitted.
+    pub wlf_c2_k: Option<f64>,
+}
+
+/// The default cap on the number of terms: one per decade of the reduced-time window
+/// (rounded up). Each term is an internal variable at every integration point of the rolling
+/// tire, so terms beyond what the data resolve only cost.
+pub fn default_max_terms(window_s: (f64, f64)) -> usize {
+    ((window_s.1 / window_s.0).log10().ceil() as usize).max(1)
 }
 
 /// Everything the fit found.
@@ -175,7 +187,23 @@ pub fn fit(file: &str, mut isotherms: Vec<Isotherm>, opts: &FitOptions) -> Resul
         )
     };
     let (g_inf, regression) = g_inf_of(&log_at);
+    let max_terms = opts
+        .max_terms
+        .unwrap_or_else(|| default_max_terms(window(&log_at)));
     let mut model = grid_model(&log_at, g_inf);
+    if opts.method == Method::Nnls && model.len() > max_terms {
+        notes.push(format!(
+            "{} grid terms merged down to {max_terms} ({}), then refined",
+            model.len(),
+            if opts.max_terms.is_some() {
+                "--max-terms".to_string()
+            } else {
+                "one per decade of the reduced-time window; --max-terms N sets another cap"
+                    .to_string()
+            }
+        ));
+        model = cap_terms(model, max_terms);
+    }
     if let Some(r) = regression {
         notes.push(format!(
             "g_inf regression of appendix 2.1 over the {} points of lowest reduced frequency: \
@@ -186,7 +214,23 @@ pub fn fit(file: &str, mut isotherms: Vec<Isotherm>, opts: &FitOptions) -> Resul
             notes.push("the g_inf regression gave a negative intercept; g_inf set to 0".into());
         }
     }
-    let c2_min = c2_lower_bound(t_ref_c, t_min);
+    if let Some(c2) = opts.wlf_c2_k {
+        if c2 <= t_ref_c - t_min {
+            return Err(Error::option(
+                "--wlf-c2",
+                format!(
+                    "c2 = {c2} K puts the WLF pole (T_ref - c2 = {:.1} C) above the coldest \
+                     isotherm ({t_min:.1} C); it must exceed T_ref - T_min = {:.1} K",
+                    t_ref_c - c2,
+                    t_ref_c - t_min
+                ),
+            ));
+        }
+        notes.push(format!(
+            "WLF c2 fixed at {c2} K on request (--wlf-c2); c1 fitted"
+        ));
+    }
+    let range = WlfRange::physical(t_ref_c, t_min, opts.wlf_c2_k);
     // Terms at the measured shifts: the staged fits, or the grid NNLS terms refined with free
     // relaxation times; then the measured shifts refined against this smooth master curve.
     let window0 = window(&log_at);
@@ -202,21 +246,21 @@ pub fn fit(file: &str, mut isotherms: Vec<Isotherm>, opts: &FitOptions) -> Resul
         if let Some((_, table)) = opts.shift_factors.as_ref().filter(|(_, t)| t.len() >= 2) {
             // Given shift factors: the WLF through the table's rows.
             let (t, v): (Vec<f64>, Vec<f64>) = table.iter().copied().unzip();
-            fit_wlf(&t, &v, t_ref_c)
+            fit_wlf(&t, &v, t_ref_c, &range)
         } else if isotherms.len() >= 2 && outside && !given {
             // T_ref outside the data: its zero was extrapolated; let the WLF fit place it.
-            let (w, offset) = fit_wlf_with_offset(&temps, &log_at, t_ref_c);
+            let (w, offset) = fit_wlf_with_offset(&temps, &log_at, t_ref_c, &range);
             log_at.iter_mut().for_each(|v| *v -= offset);
             // The master curve moves with the shifts: w_r -> w_r 10^-offset, tau -> tau 10^offset.
             let scale = 10f64.powf(offset);
             model.tau.iter_mut().for_each(|t| *t *= scale);
             w
         } else if isotherms.len() >= 2 {
-            fit_wlf(&temps, &log_at, t_ref_c)
+            fit_wlf(&temps, &log_at, t_ref_c, &range)
         } else {
             Wlf {
                 c1: 0.0,
-                c2_k: c2_lower_bound(t_ref_c, t_min),
+                c2_k: range.c2_k.0,
                 t_ref_c,
             }
         };
@@ -233,7 +277,7 @@ pub fn fit(file: &str, mut isotherms: Vec<Isotherm>, opts: &FitOptions) -> Resul
     };
     let wlf = if isotherms.len() >= 2 && !model.is_empty() {
         let mut p = joint.pack(&model, (wlf_start.c1, wlf_start.c2_k));
-        let (lo, hi) = joint.bounds(tau_bounds(tau_window_s), c2_min);
+        let (lo, hi) = joint.bounds(tau_bounds(tau_window_s), &range);
         minimise(&joint, &mut p, &lo, &hi, 100);
         let (m, c) = joint.unpack(&p);
         model = m;
@@ -250,8 +294,33 @@ pub fn fit(file: &str, mut isotherms: Vec<Isotherm>, opts: &FitOptions) -> Resul
         let at_wlf: Vec<f64> = temps.iter().map(|&t| wlf.log10_at(t)).collect();
         // No re-anchoring: the final curve is already referenced to T_ref by its WLF shift.
         reshift(&pts, &model, &mut log_at, Some(&at_wlf));
-        fit_wlf(&temps, &log_at, t_ref_c)
+        fit_wlf(&temps, &log_at, t_ref_c, &range)
     };
+    let departure = shift_departure(&temps, &log_at, &wlf);
+    if range.at_edge(wlf.c1, wlf.c2_k) {
+        notes.push(format!(
+            "a WLF cannot follow the measured shifts over {t_min:.1} .. {t_max:.1} C: c1 = {:.4}, \
+             c2 = {:.2} K lie on the edge of the physical range (c1 {} .. {}, c2 {} .. {} K). \
+             What the card holds instead: c1, c2 and the terms refined together against the \
+             moduli (the model as written), which does not honour each measured shift; the WLF \
+             departs from them by {:.3} decades RMS, at most {:.3} at {:.1} C",
+            wlf.c1,
+            wlf.c2_k,
+            C1_RANGE.0,
+            C1_RANGE.1,
+            range.c2_k.0.max(C2_RANGE_K.0),
+            range.c2_k.1,
+            departure.rms,
+            departure.max,
+            departure.at_c
+        ));
+    } else if !given {
+        notes.push(format!(
+            "the WLF of the card departs from the measured shifts by {:.3} decades RMS, at most \
+             {:.3} at {:.1} C",
+            departure.rms, departure.max, departure.at_c
+        ));
+    }
     let tau_window_s = window(&log_at);
     absorb_slow_terms(&mut model, tau_window_s, &mut notes);
     prune_dead_terms(&mut model, &pts, &mut notes);
@@ -295,16 +364,6 @@ fn check_data(file: &str, isotherms: &[Isotherm], opts: &FitOptions) -> Result<(
     if isotherms.is_empty() {
         return Err(Error::data(file, "no isotherm left to fit"));
     }
-    if isotherms.len() < 2 && opts.shift_factors.is_none() {
-        return Err(Error::data(
-            file,
-            format!(
-                "a single isotherm ({:.1} C) cannot be shifted; measure more temperatures or \
-                 give the shift factors with --shift-factors FILE",
-                isotherms[0].temperature_c
-            ),
-        ));
-    }
     for iso in isotherms {
         if iso.len() < MIN_POINTS {
             return Err(Error::data(
@@ -317,6 +376,29 @@ fn check_data(file: &str, isotherms: &[Isotherm], opts: &FitOptions) -> Result<(
             ));
         }
     }
+    if isotherms.len() == 2 && opts.shift_factors.is_none() && opts.wlf_c2_k.is_none() {
+        return Err(Error::data(
+            file,
+            format!(
+                "two isotherms ({:.1} C and {:.1} C) give one relative shift, which cannot \
+                 determine the two WLF constants c1 and c2; measure a third temperature, give the \
+                 shift function with --shift-factors FILE, or fix c2 with --wlf-c2 K (c1 then \
+                 follows from the shift; the \"universal\" c2 is 51.6 K at the glass transition \
+                 T_g and 51.6 K + T_ref - T_g above it)",
+                isotherms[0].temperature_c, isotherms[1].temperature_c
+            ),
+        ));
+    }
+    if isotherms.len() < 2 && opts.shift_factors.is_none() {
+        return Err(Error::data(
+            file,
+            format!(
+                "a single isotherm ({:.1} C) cannot be shifted; measure more temperatures or \
+                 give the shift factors with --shift-factors FILE",
+                isotherms[0].temperature_c
+            ),
+        ));
+    }
     if opts.method == Method::Staged && 2 * opts.terms + 1 > point_count(isotherms) {
         return Err(Error::option(
             "--terms",
@@ -328,6 +410,30 @@ fn check_data(file: &str, isotherms: &[Isotherm], opts: &FitOptions) -> Result<(
         ));
     }
     Ok(())
+}
+
+/// How far a WLF lies from the measured shifts, decades.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Departure {
+    pub rms: f64,
+    pub max: f64,
+    /// temperature of the largest departure, degC
+    pub at_c: f64,
+}
+
+/// RMS and largest |WLF(T_i) - log_at_i| over the isotherms.
+pub fn shift_departure(temps: &[f64], log_at: &[f64], wlf: &Wlf) -> Departure {
+    let mut d = Departure::default();
+    for (&t, &v) in temps.iter().zip(log_at) {
+        let e = (wlf.log10_at(t) - v).abs();
+        d.rms += e * e;
+        if e > d.max {
+            d.max = e;
+            d.at_c = t;
+        }
+    }
+    d.rms = (d.rms / temps.len().max(1) as f64).sqrt();
+    d
 }
 
 /// Shift factors of the isotherms from a table (linear interpolation in T).

@@ -9,6 +9,7 @@
 use crate::lm::Residuals;
 use crate::model::{kernel_slopes, kernels, Prony};
 use crate::points::Points;
+use crate::wlf_fit::WlfRange;
 use std::f64::consts::LN_10;
 
 /// Which relative errors are the residuals.
@@ -94,8 +95,8 @@ impl Joint<'_> {
 
     /// Bounds: moduli from 1e-6 x the smallest to 10 x the largest measured modulus (a branch
     /// below that bound has no measurable effect), relaxation times within
-    /// `tau_bounds`, c1 in [1e-3, 500], c2 above `c2_min`.
-    pub fn bounds(&self, tau_bounds: (f64, f64), c2_min: f64) -> (Vec<f64>, Vec<f64>) {
+    /// `tau_bounds`, c1 and c2 within `wlf`.
+    pub fn bounds(&self, tau_bounds: (f64, f64), wlf: &WlfRange) -> (Vec<f64>, Vec<f64>) {
         let moduli = || self.pts.storage.iter().chain(&self.pts.loss).copied();
         let gmax = moduli().fold(0.0, f64::max);
         let gmin = moduli().fold(f64::INFINITY, f64::min);
@@ -111,8 +112,8 @@ impl Joint<'_> {
             hi.push(ghi);
         }
         if matches!(self.shift, Shift::Wlf { .. }) {
-            lo.extend([1e-3, c2_min]);
-            hi.extend([500.0, 1e4]);
+            lo.extend([wlf.c1.0, wlf.c2_k.0]);
+            hi.extend([wlf.c1.1, wlf.c2_k.1]);
         }
         (lo, hi)
     }

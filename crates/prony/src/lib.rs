@@ -10,10 +10,12 @@
 pub mod cards;
 pub mod cli;
 pub mod csv_input;
+pub mod delimited;
 pub mod error;
 pub mod fit;
 pub mod g_inf;
 pub mod grid_fit;
+pub mod grouping;
 pub mod isotherm;
 pub mod joint;
 pub mod lm;

@@ -123,13 +123,15 @@ pub fn run_stage(
         prov.input(InputFile::from_bytes(sf.name, sf.text.as_bytes()));
         fit_opts.shift_factors = Some((sf.name.to_string(), read_shift_factors(sf.name, sf.text)?));
     }
-    let fitted = fit(input.name, reading.isotherms, &fit_opts)?;
+    let merges = reading.merges.clone();
+    let fitted = fit(input.name, reading.isotherms, &fit_opts).map_err(|e| e.noting(&merges))?;
     let mut mat = material(
         &fitted,
         &opts.material_name,
         opts.poisson,
         opts.poisson_given,
     );
+    mat.fit.notes.extend(merges);
     if reading.modulus == ModulusKind::Tensile {
         mat.fit.notes.push(format!(
             "tensile moduli converted to shear by G = E / (2 (1 + nu)) with nu = {}",
@@ -186,6 +188,8 @@ pub fn run_scenario(
             g_inf: crate::fit::GInf::Regression,
             shift_factors: None,
             max_temp_c: None,
+            max_terms: None,
+            wlf_c2_k: None,
         },
         material_name: "tread".into(),
         plots: true,

@@ -8,6 +8,7 @@ use crate::lm::{minimise, Residuals};
 use crate::model::Prony;
 use crate::points::Points;
 use crate::terms::tau_bounds;
+use crate::wlf_fit::WlfRange;
 
 /// The staged fits of thesis appendix 2.3 for `opts.terms` terms at the measured shifts:
 /// start from relaxation times spread over the window with NNLS moduli, then repeat bounded
@@ -75,7 +76,7 @@ pub fn staged(
                     g_inf: (!free_g_inf).then_some(model.g_inf),
                 };
                 let mut p = prob.pack(&model, (0.0, 0.0));
-                let (lo, hi) = prob.bounds(tau_bounds(window), 0.0);
+                let (lo, hi) = prob.bounds(tau_bounds(window), &WlfRange::physical(0.0, 0.0, None));
                 minimise(&prob, &mut p, &lo, &hi, 20);
                 model = prob.unpack(&p).0;
             }

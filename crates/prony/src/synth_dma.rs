@@ -11,8 +11,8 @@
 //! - shift: WLF above T_g (c1 = 13.5, c2 = 45 K at T_g), Arrhenius below (E_a = 250 kJ/mol),
 //!   blended over a few kelvin (logistic weight, 3 K wide): a kink at T_g that no single WLF
 //!   follows, as in measured data;
-//! - what an instrument adds: temperatures wandering +-0.4 C about the set point (written with
-//!   one decimal), 1.5 % isotherm-to-isotherm scatter of both moduli (clamping, thermal
+//! - what an instrument adds: each sweep up to +-0.5 C off its set point and each point a
+//!   further +-0.1 C (written with one decimal, as exports do), 1.5 % isotherm-to-isotherm scatter of both moduli (clamping, thermal
 //!   expansion), 1.5 % noise on E' and 3 % on E'' (SplitMix64, seed 13).
 //!
 //! `prony-fit synth-dma --out data/rheology/dma_tensile_glass_transition_synthetic.csv`
@@ -106,7 +106,7 @@ pub fn dma_csv(seed: u64) -> String {
     let _ = writeln!(
         s,
         "# shift WLF c1 = {WLF_C1_AT_TG}, c2 = {WLF_C2_AT_TG_K} K above T_g = {T_G_C} C, \
-         Arrhenius E_a = {} kJ/mol below; T wander +-0.4 C, 1.5 % isotherm scatter, noise 1.5 % E', 3 % E''.",
+         Arrhenius E_a = {} kJ/mol below; T +-0.5 C per sweep, +-0.1 C per point, 1.5 % isotherm scatter, noise 1.5 % E', 3 % E''.",
         ARRHENIUS_EA_J_MOL / 1e3
     );
     let _ = writeln!(
@@ -117,8 +117,9 @@ pub fn dma_csv(seed: u64) -> String {
     for set in 0..21 {
         let nominal = -50.0 + 6.0 * set as f64;
         let vertical = 1.0 + 0.015 * rng.normal();
+        let offset = rng.uniform() - 0.5;
         for k in 0..10 {
-            let t = ((nominal + 0.8 * (rng.uniform() - 0.5)) * 10.0).round() / 10.0;
+            let t = ((nominal + offset + 0.2 * (rng.uniform() - 0.5)) * 10.0).round() / 10.0;
             let f = 0.1 * 300f64.powf(k as f64 / 9.0);
             let w = std::f64::consts::TAU * f * 10f64.powf(log10_at(t));
             let (e1, e2) = moduli(&spec, w);

@@ -6,6 +6,7 @@ use crate::joint::{Joint, Shift, Target};
 use crate::lm::minimise;
 use crate::model::Prony;
 use crate::points::Points;
+use crate::wlf_fit::WlfRange;
 
 /// Relaxation times the staged fits may take: a decade beyond the data window each side.
 pub fn tau_bounds(window: (f64, f64)) -> (f64, f64) {
@@ -14,7 +15,7 @@ pub fn tau_bounds(window: (f64, f64)) -> (f64, f64) {
 
 /// Levenberg-Marquardt iterations of the refinement at the measured shifts: an intermediate
 /// step (the joint refinement with the WLF constants follows), so it need not converge fully.
-const REFINE_ITERATIONS: usize = 40;
+const REFINE_ITERATIONS: usize = 15;
 
 /// The grid terms refined at the measured shifts: g_k, tau_k (and g_inf when free) by bounded
 /// Levenberg-Marquardt on the relative errors of G' and G'' together.
@@ -38,7 +39,7 @@ pub fn refine_at_shifts(
         g_inf: (!free_g_inf).then_some(model.g_inf),
     };
     let mut p = prob.pack(&model, (0.0, 0.0));
-    let (lo, hi) = prob.bounds(tau_bounds(window), 0.0);
+    let (lo, hi) = prob.bounds(tau_bounds(window), &WlfRange::physical(0.0, 0.0, None));
     minimise(&prob, &mut p, &lo, &hi, REFINE_ITERATIONS);
     merge_equal_times(prob.unpack(&p).0.sorted())
 }
@@ -57,6 +58,24 @@ pub fn merge_equal_times(mut m: Prony) -> Prony {
         } else {
             k += 1;
         }
+    }
+    m
+}
+
+/// At most `max` terms: merge the pair of neighbouring relaxation times closest in log tau
+/// (moduli add, the time is the modulus-weighted geometric mean) until `max` are left. The
+/// result is the start of a refinement with free relaxation times.
+pub fn cap_terms(m: Prony, max: usize) -> Prony {
+    let mut m = m.sorted();
+    while m.len() > max.max(1) {
+        let k = (1..m.len())
+            .min_by(|&a, &b| (m.tau[a] / m.tau[a - 1]).total_cmp(&(m.tau[b] / m.tau[b - 1])))
+            .expect("two terms or more");
+        let (ga, gb) = (m.g[k - 1], m.g[k]);
+        m.tau[k - 1] = ((ga * m.tau[k - 1].ln() + gb * m.tau[k].ln()) / (ga + gb)).exp();
+        m.g[k - 1] = ga + gb;
+        m.g.remove(k);
+        m.tau.remove(k);
     }
     m
 }
