@@ -103,6 +103,8 @@ pub struct Fit {
     pub err_measured: Errors,
     /// Errors of the model as written (WLF shifts).
     pub err_wlf: Errors,
+    /// How far the card's WLF lies from the measured shifts.
+    pub shift_departure: Departure,
     pub tau_window_s: (f64, f64),
     pub method: Method,
     pub notes: Vec<String>,
@@ -353,6 +355,7 @@ pub fn fit(file: &str, mut isotherms: Vec<Isotherm>, opts: &FitOptions) -> Resul
         model,
         err_measured,
         err_wlf,
+        shift_departure: departure,
         tau_window_s,
         method: opts.method,
         notes,

@@ -90,18 +90,30 @@ pub fn summary(fit: &Fit, mat: &Material) -> Summary {
         .num("wlf_c1", fit.wlf.c1, "-")
         .num("wlf_c2", fit.wlf.c2_k, "K")
         .num("t_ref", fit.t_ref_c, "C")
-        .num("rms_log10_storage", e.rms_storage, "decades")
-        .num("rms_log10_loss", e.rms_loss, "decades")
-        .num("rms_log10_complex", e.rms_complex, "decades")
-        .num("max_log10_storage", e.max_storage, "decades")
-        .num("max_log10_loss", e.max_loss, "decades")
-        .num("max_log10_complex", e.max_complex, "decades")
+        // Headline: the model as written into the cards (terms with the WLF shift).
         .num("rms_log10_storage_wlf", w.rms_storage, "decades")
         .num("rms_log10_loss_wlf", w.rms_loss, "decades")
         .num("rms_log10_complex_wlf", w.rms_complex, "decades")
         .num("max_log10_storage_wlf", w.max_storage, "decades")
         .num("max_log10_loss_wlf", w.max_loss, "decades")
         .num("max_log10_complex_wlf", w.max_complex, "decades")
+        // The same terms with each isotherm's measured shift (the master curve).
+        .num("rms_log10_storage", e.rms_storage, "decades")
+        .num("rms_log10_loss", e.rms_loss, "decades")
+        .num("rms_log10_complex", e.rms_complex, "decades")
+        .num("max_log10_storage", e.max_storage, "decades")
+        .num("max_log10_loss", e.max_loss, "decades")
+        .num("max_log10_complex", e.max_complex, "decades")
+        .num(
+            "wlf_shift_departure_rms",
+            fit.shift_departure.rms,
+            "decades",
+        )
+        .num(
+            "wlf_shift_departure_max",
+            fit.shift_departure.max,
+            "decades",
+        )
         .num("wlf_c1_through_shifts", fit.wlf_through_shifts.c1, "-")
         .num("wlf_c2_through_shifts", fit.wlf_through_shifts.c2_k, "K")
         .num("tau_window_min", fit.tau_window_s.0, "s")

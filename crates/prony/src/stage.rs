@@ -76,12 +76,14 @@ impl Outcome {
         let e = &self.fit.err_measured;
         let w = &self.fit.err_wlf;
         s.push_str(&format!(
-            "  RMS log10 error (decades)   measured shifts: G' {:.4}  G'' {:.4}  |G*| {:.4}\n",
-            e.rms_storage, e.rms_loss, e.rms_complex
+            "  RMS log10 error (decades), model as written (terms + WLF of material.inp): \
+             storage {:.4}  loss {:.4}  |complex| {:.4}\n",
+            w.rms_storage, w.rms_loss, w.rms_complex
         ));
         s.push_str(&format!(
-            "                              model as written (WLF): G' {:.4}  G'' {:.4}  |G*| {:.4}\n",
-            w.rms_storage, w.rms_loss, w.rms_complex
+            "    the same terms at each isotherm's measured shift:                   \
+             storage {:.4}  loss {:.4}  |complex| {:.4}\n",
+            e.rms_storage, e.rms_loss, e.rms_complex
         ));
         // Per-term notes are the last column of the table above.
         for n in self
