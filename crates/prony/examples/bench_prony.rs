@@ -1,7 +1,8 @@
-//! Benchmark of the whole `prony-fit` run on a 210-point, 21-isotherm file (the synthetic
-//! Table 2.1 set at -20 .. 180 C every 10 C, 10 frequencies 0.01 .. 50 Hz): parse, shift, fit
-//! and write every output but the plots, repeated; prints the wall time per run and the peak
-//! resident memory of the process.
+//! Benchmark of the whole `prony-fit` run on two 210-point, 21-isotherm files: the synthetic
+//! Table 2.1 DSR set at -20 .. 180 C every 10 C, 10 frequencies 0.01 .. 50 Hz, and the DMA-like
+//! tensile set through the glass transition (`data/rheology/dma_tensile_glass_transition_synthetic.csv`,
+//! the pyvisco layout of a real export): parse, shift, fit and write every output but the plots,
+//! repeated; prints the wall and CPU time per run and the peak resident memory of the process.
 //!
 //! `cargo run --release -p roadgrip-prony --example bench_prony`
 
@@ -40,20 +41,36 @@ fn cpu_time_s() -> f64 {
         .unwrap_or(0.0)
 }
 
+/// The DMA-like tensile set through the glass transition (210 points), as committed.
+const DMA: &str = include_str!("../../../data/rheology/dma_tensile_glass_transition_synthetic.csv");
+
 fn main() {
     let dir = std::env::temp_dir().join(format!("roadgrip-prony-bench-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("bench directory");
-    let input = dir.join("dsr210.csv");
-    let text = synthetic_csv(&SynthArgs {
-        out: input.clone(),
+    let dsr = synthetic_csv(&SynthArgs {
+        out: dir.join("dsr210.csv"),
         t_min: -20.0,
         t_max: 180.0,
         t_step: 10.0,
         points: 10,
         ..SynthArgs::default()
     });
-    std::fs::write(&input, &text).expect("write the input");
-    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - 1;
+    bench(&dir, "dsr210.csv", &dsr, 1, "synthetic Table 2.1 DSR set");
+    bench(
+        &dir,
+        "dma210.csv",
+        DMA,
+        2,
+        "DMA-like tensile set through the glass transition",
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Time `runs` fits of `text` (with `header_rows` header rows after the comments).
+fn bench(dir: &std::path::Path, name: &str, text: &str, header_rows: usize, what: &str) {
+    let input = dir.join(name);
+    std::fs::write(&input, text).expect("write the input");
+    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - header_rows;
     let out = dir.join("out");
     let args = Args::try_parse_from([
         "prony-fit",
@@ -67,11 +84,12 @@ fn main() {
     // The computation alone (parse, shift, fit, build every output in memory).
     let mut compute = Vec::with_capacity(runs);
     let cpu0 = cpu_time_s();
+    let mut isotherms = 0;
     for _ in 0..runs {
         let t = Instant::now();
         let reading = read_isotherms(
-            "dsr210.csv",
-            &text,
+            name,
+            text,
             &ReadOptions {
                 modulus: None,
                 poisson: 0.45,
@@ -79,8 +97,9 @@ fn main() {
             },
         )
         .expect("parse");
+        isotherms = reading.isotherms.len();
         let opts = args.stage_options().expect("options");
-        let f = fit("dsr210.csv", reading.isotherms, &opts.fit).expect("fit");
+        let f = fit(name, reading.isotherms, &opts.fit).expect("fit");
         let m = material(&f, "tread", 0.45, false);
         let bytes =
             master_curve(&f).to_csv().len() + model_curve(&f).to_csv().len() + m.terms.len();
@@ -101,7 +120,7 @@ fn main() {
     times.sort_by(f64::total_cmp);
     let s = summary.expect("at least one run");
     println!(
-        "prony-fit benchmark: {rows} points, 21 isotherms, {runs} runs (all outputs but plots)"
+        "prony-fit benchmark, {what}: {rows} points, {isotherms} isotherms, {runs} runs (all outputs but plots)"
     );
     println!(
         "  wall time per run: min {:.2} ms, median {:.2} ms, max {:.2} ms",
@@ -129,5 +148,4 @@ fn main() {
     ] {
         println!("  {q} = {}", s.get(q).unwrap_or("?"));
     }
-    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -55,15 +55,7 @@ pub fn minimise<R: Residuals>(
                 cols[c * m + k] = jac[k * n + c];
             }
         }
-        for i in 0..n {
-            let ci = &cols[i * m..(i + 1) * m];
-            jtr[i] = dot(ci, &r);
-            for j in 0..=i {
-                let v = dot(ci, &cols[j * m..(j + 1) * m]);
-                jtj[i * n + j] = v;
-                jtj[j * n + i] = v;
-            }
-        }
+        normal_equations(&cols, &r, m, n, &mut jtj, &mut jtr);
         // Variables on a bound that the gradient pushes outward stay there this step.
         let fixed: Vec<bool> = (0..n)
             .map(|i| (p[i] <= lo[i] && jtr[i] > 0.0) || (p[i] >= hi[i] && jtr[i] < 0.0))
@@ -121,6 +113,67 @@ pub fn minimise<R: Residuals>(
     cost
 }
 
+/// J^T J (both triangles) and J^T r from the Jacobian's `n` columns of length `m`
+/// (contiguous in `cols`). Four columns i at a time against each column j, so that each load
+/// of column j serves four dot products.
+fn normal_equations(cols: &[f64], r: &[f64], m: usize, n: usize, jtj: &mut [f64], jtr: &mut [f64]) {
+    let col = |c: usize| &cols[c * m..(c + 1) * m];
+    for (i, v) in jtr.iter_mut().enumerate() {
+        *v = dot(col(i), r);
+    }
+    let mut store = |i: usize, j: usize, v: f64| {
+        jtj[i * n + j] = v;
+        jtj[j * n + i] = v;
+    };
+    let blocks = n / 4 * 4;
+    for i0 in (0..blocks).step_by(4) {
+        let a = [col(i0), col(i0 + 1), col(i0 + 2), col(i0 + 3)];
+        for j in 0..i0 + 4 {
+            let d = dot4(a, col(j));
+            for (c, v) in d.into_iter().enumerate() {
+                if j <= i0 + c {
+                    store(i0 + c, j, v);
+                }
+            }
+        }
+    }
+    for i in blocks..n {
+        for j in 0..=i {
+            store(i, j, dot(col(i), col(j)));
+        }
+    }
+}
+
+/// Four dot products a_c . b at once, each in two lanes.
+#[inline]
+fn dot4(a: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
+    let m = b.len();
+    let (a0, a1, a2, a3) = (&a[0][..m], &a[1][..m], &a[2][..m], &a[3][..m]);
+    let mut acc = [[0.0; 2]; 4];
+    let pairs = a0
+        .chunks_exact(2)
+        .zip(a1.chunks_exact(2))
+        .zip(a2.chunks_exact(2))
+        .zip(a3.chunks_exact(2))
+        .zip(b.chunks_exact(2));
+    for ((((x0, x1), x2), x3), y) in pairs {
+        for l in 0..2 {
+            acc[0][l] += x0[l] * y[l];
+            acc[1][l] += x1[l] * y[l];
+            acc[2][l] += x2[l] * y[l];
+            acc[3][l] += x3[l] * y[l];
+        }
+    }
+    let mut out = acc.map(|v| v[0] + v[1]);
+    if m % 2 == 1 {
+        let k = m - 1;
+        for (o, x) in out.iter_mut().zip([a0, a1, a2, a3]) {
+            *o += x[k] * b[k];
+        }
+    }
+    out
+}
+
 /// Dot product in four independent lanes (so the compiler can vectorise it).
 #[inline]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -148,10 +201,7 @@ fn half_norm2(r: &[f64]) -> f64 {
 fn cholesky_solve(a: &mut [f64], b: &[f64], x: &mut [f64], n: usize) -> bool {
     for i in 0..n {
         for j in 0..=i {
-            let mut v = a[i * n + j];
-            for k in 0..j {
-                v -= a[i * n + k] * a[j * n + k];
-            }
+            let v = a[i * n + j] - dot(&a[i * n..i * n + j], &a[j * n..j * n + j]);
             if i == j {
                 if v <= 0.0 || !v.is_finite() {
                     return false;

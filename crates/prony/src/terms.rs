@@ -15,7 +15,7 @@ pub fn tau_bounds(window: (f64, f64)) -> (f64, f64) {
 
 /// Levenberg-Marquardt iterations of the refinement at the measured shifts: an intermediate
 /// step (the joint refinement with the WLF constants follows), so it need not converge fully.
-const REFINE_ITERATIONS: usize = 15;
+const REFINE_ITERATIONS: usize = 20;
 
 /// The grid terms refined at the measured shifts: g_k, tau_k (and g_inf when free) by bounded
 /// Levenberg-Marquardt on the relative errors of G' and G'' together.
