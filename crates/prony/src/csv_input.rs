@@ -7,8 +7,14 @@
 //! - the common instrument export with two header rows: names such as `f,G_stor,G_loss,T,Set`
 //!   (or `E_stor,E_loss` for a tensile DMA) and a units row such as `Hz,MPa,MPa,C,-`.
 //!
-//! Lines starting with `#` are comments. Every value is converted to SI (rad/s, Pa, degC, rad);
-//! a tensile modulus becomes a shear modulus by G = E / (2 (1 + nu)).
+//! The text may be a spreadsheet or instrument export ([`crate::delimited`]: byte-order mark,
+//! CRLF, `;` with decimal commas, quoted cells, trailing empty cells, blank lines); lines
+//! starting with `#` are comments. Units rows may give moduli in Pa, kPa, MPa or GPa. Every value
+//! is converted to SI (rad/s, Pa, degC, rad). A tensile modulus becomes a shear modulus by
+//! G = E / (2 (1 + nu)) with the Poisson's ratio of the material (`--poisson`, default 0.45 from
+//! thesis Table 3.1; E = 3G is the incompressible limit nu = 0.5, which the cards cannot take
+//! since the bulk modulus would be infinite). Log errors are the same in E and G: the factor
+//! cancels. The points are then grouped into isotherms ([`crate::grouping`]).
 
 use crate::delimited::{content_lines, Dialect};
 use crate::error::Error;
