@@ -144,29 +144,35 @@ fn normal_equations(cols: &[f64], r: &[f64], m: usize, n: usize, jtj: &mut [f64]
     }
 }
 
-/// Four dot products a_c . b at once, each in two lanes.
+/// Four dot products a_c . b at once, each in four lanes along the vectors (so that the lanes
+/// vectorise like [`dot`]'s and each load of b serves four products).
 #[inline]
 fn dot4(a: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
     let m = b.len();
     let (a0, a1, a2, a3) = (&a[0][..m], &a[1][..m], &a[2][..m], &a[3][..m]);
-    let mut acc = [[0.0; 2]; 4];
-    let pairs = a0
-        .chunks_exact(2)
-        .zip(a1.chunks_exact(2))
-        .zip(a2.chunks_exact(2))
-        .zip(a3.chunks_exact(2))
-        .zip(b.chunks_exact(2));
-    for ((((x0, x1), x2), x3), y) in pairs {
-        for l in 0..2 {
-            acc[0][l] += x0[l] * y[l];
-            acc[1][l] += x1[l] * y[l];
-            acc[2][l] += x2[l] * y[l];
-            acc[3][l] += x3[l] * y[l];
+    let (mut s0, mut s1, mut s2, mut s3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
+    let quads = a0
+        .chunks_exact(4)
+        .zip(a1.chunks_exact(4))
+        .zip(a2.chunks_exact(4))
+        .zip(a3.chunks_exact(4))
+        .zip(b.chunks_exact(4));
+    for ((((x0, x1), x2), x3), y) in quads {
+        for l in 0..4 {
+            s0[l] += x0[l] * y[l];
+        }
+        for l in 0..4 {
+            s1[l] += x1[l] * y[l];
+        }
+        for l in 0..4 {
+            s2[l] += x2[l] * y[l];
+        }
+        for l in 0..4 {
+            s3[l] += x3[l] * y[l];
         }
     }
-    let mut out = acc.map(|v| v[0] + v[1]);
-    if m % 2 == 1 {
-        let k = m - 1;
+    let mut out = [s0, s1, s2, s3].map(|v| v[0] + v[1] + v[2] + v[3]);
+    for k in m / 4 * 4..m {
         for (o, x) in out.iter_mut().zip([a0, a1, a2, a3]) {
             *o += x[k] * b[k];
         }
