@@ -477,7 +477,8 @@ pub fn read_shift_factors(file: &str, text: &str) -> Result<Vec<(f64, f64)>, Err
             return Err(Error::data(
                 file,
                 format!(
-                    "lines {first} and {second}: two shift factors for one temperature                      ({ta} C: {va} and {tb} C: {vb}); give each temperature once"
+                    "lines {first} and {second}: two shift factors for one temperature \
+                     ({ta} C: {va} and {tb} C: {vb}); give each temperature once"
                 ),
             ));
         }

@@ -205,7 +205,14 @@ fn check_repeats(file: &str, g: &[Point], tol_c: f64) -> Result<(), Error> {
         let dl = (p.loss / q.loss).log10().abs();
         if ds.max(dl) > REPEAT_AGREEMENT_DECADES {
             let what = if ds >= dl { "storage" } else { "loss" };
-            let joined = if p.temperature_c != q.temperature_c || p.set != q.set {
+            let joined = if p.temperature_c == q.temperature_c && p.set != q.set {
+                format!(
+                    " (sets `{}` and `{}`, both at {:.1} C)",
+                    p.set.as_deref().unwrap_or(""),
+                    q.set.as_deref().unwrap_or(""),
+                    p.temperature_c
+                )
+            } else if p.temperature_c != q.temperature_c {
                 format!(
                     " ({:.1} C and {:.1} C are one isotherm because they lie within \
                      --temp-tol {tol_c} C)",

@@ -259,6 +259,7 @@ fn test_contradictory_duplicate_isotherms_by_set_are_refused_naming_the_lines() 
     assert!(
         e.contains("in.csv")
             && e.contains("lines 3 and 6")
+            && e.contains("(sets `1` and `2`, both at 20.0 C)")
             && e.contains("loss moduli differ by 0.30 decades")
             && e.contains("not averaged"),
         "{e}"
@@ -317,7 +318,9 @@ fn test_duplicate_shift_factor_temperatures_are_refused_naming_the_lines() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("aT.csv") && e.contains("lines 2 and 5") && e.contains("one temperature"),
+        e.contains("aT.csv")
+            && e.contains("lines 2 and 5")
+            && e.contains("one temperature (20 C: 0.9 and 20 C: 0.4)"),
         "{e}"
     );
 }
