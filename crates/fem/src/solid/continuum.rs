@@ -18,6 +18,12 @@
 //! c = 2/3 mu_bar tr(b) (I_sym - 1/3 1 x 1) - 2/3 (tau x 1 + 1 x tau) its spatial tangent, and
 //! w0 = Gauss weight x det(dX/dxi). Cauchy stress sigma = tau / J + p 1 (Pa).
 //!
+//! [`solid_element_with`] takes the isochoric part from any [`Constitutive`] law with
+//! Gauss-point history: tau in the force and the geometric term is the law's total isochoric
+//! Kirchhoff stress, and c is built from the law's (mu_alg, tau_alg) in the same structured
+//! form, the tangent of its update. For an inelastic law the energy summed is the law's
+//! incremental potential, so f is still its gradient.
+//!
 //! [`Volumetric::PerPoint`] evaluates U at every Gauss point instead (the plain, fully
 //! integrated element, as CalculiX's C3D8 and C3D6): f_ai gains sum_gp p_q J_q dN_a/dx_i w0 with
 //! p_q = K (J_q - 1), and K_ai,bj gains sum_gp [K J_q^2 dN_a/dx_i dN_b/dx_j + p_q J_q (dN_a/dx_i
@@ -25,7 +31,7 @@
 //! like-for-like partner of ccx's C3D8 in the cross-checks.
 
 use super::tensor::{det3, inv3, M3};
-use super::NeoHooke;
+use crate::material::{Constitutive, History, NeoHooke};
 use crate::shape::{gradients, Reference};
 
 /// Element result: mean Cauchy stress and mean dilatation.
@@ -56,10 +62,10 @@ pub enum Volumetric {
 
 const MAX_GP: usize = 8;
 
-/// Internal force `f` (3N) and, if asked, the tangent `k` (3N x 3N row-major) of a solid
-/// element with reference nodes `x0` and nodal displacements `u` (m), its volumetric energy
-/// evaluated as `vol` says; F = I + sum_a u_a x dN_a/dX is formed from the displacements,
-/// which keeps small strains free of the round-off of x0 + u. Forces in N, stiffness N/m.
+/// Internal force `f` (3N) and, if asked, the tangent `k` (3N x 3N row-major) of a neo-Hookean
+/// solid element with reference nodes `x0` and nodal displacements `u` (m), its volumetric
+/// energy evaluated as `vol` says: [`solid_element_with`] for the law without history.
+/// Forces in N, stiffness N/m.
 pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     mat: &NeoHooke,
     vol: Volumetric,
@@ -68,14 +74,41 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     f: &mut [f64],
     k: Option<&mut [f64]>,
 ) -> Result<ElementStress, Inverted> {
+    solid_element_with::<E, N, NeoHooke>(mat, vol, x0, u, History::none(), f, k)
+}
+
+/// Internal force `f` (3N) and, if asked, the tangent `k` (3N x 3N row-major) of a solid
+/// element of the law `mat` with reference nodes `x0` and nodal displacements `u` (m), its
+/// volumetric energy evaluated as `vol` says. F = I + sum_a u_a x dN_a/dX is formed from the
+/// displacements, which keeps small strains free of the round-off of x0 + u. The law updates
+/// every Gauss point from `hist.prev` into `hist.next` (n_gp x `mat.history_len()` values,
+/// [`crate::material::history`]); the tangent is the tangent of that update, history at the
+/// start of the step held fixed. Forces in N, stiffness N/m.
+pub fn solid_element_with<E: Reference<N, 3>, const N: usize, M: Constitutive>(
+    mat: &M,
+    vol: Volumetric,
+    x0: &[[f64; 3]; N],
+    u: &[[f64; 3]; N],
+    hist: History<'_>,
+    f: &mut [f64],
+    k: Option<&mut [f64]>,
+) -> Result<ElementStress, Inverted> {
     let gauss = E::gauss();
     assert!(gauss.len() <= MAX_GP);
     let ng = gauss.len();
-    // Spatial gradients dN/dx, det F and w0 at every Gauss point.
+    let hl = mat.history_len();
+    assert!(
+        hist.prev.len() == ng * hl && hist.next.len() == ng * hl,
+        "element history: {} and {} values for {ng} points of {hl}",
+        hist.prev.len(),
+        hist.next.len()
+    );
+    let kb = mat.bulk_modulus();
+    // Spatial gradients dN/dx, F, det F and w0 at every Gauss point.
     let mut gx = [[[0.0f64; 3]; N]; MAX_GP];
     let mut jac = [0.0f64; MAX_GP];
     let mut w0 = [0.0f64; MAX_GP];
-    let mut bmat = [[[0.0f64; 3]; 3]; MAX_GP];
+    let mut fmat = [[[0.0f64; 3]; 3]; MAX_GP];
     let mut v0 = 0.0;
     let mut v = 0.0;
     for (q, (xi, w)) in gauss.iter().enumerate() {
@@ -99,13 +132,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
                 gx[q][a][i] = (0..3).map(|kk| g0[a][kk] * fi[kk][i]).sum();
             }
         }
-        let mut b: M3 = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in 0..3 {
-                b[i][j] = (0..3).map(|kk| fm[i][kk] * fm[j][kk]).sum();
-            }
-        }
-        bmat[q] = b;
+        fmat[q] = fm;
         jac[q] = jf;
         w0[q] = w * det0;
         v0 += w0[q];
@@ -115,7 +142,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     if j_bar <= 0.0 {
         return Err(Inverted);
     }
-    let p = mat.k * (j_bar - 1.0);
+    let p = kb * (j_bar - 1.0);
     f.iter_mut().for_each(|x| *x = 0.0);
     // dv/dx (mean dilatation) and the volumetric force sum_gp p_q J_q dN/dx w0
     let mut gv = [[0.0f64; 3]; N];
@@ -123,7 +150,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     let mut sigma = [[0.0f64; 3]; 3];
     let mut pv = 0.0; // sum_gp p_q J_q w0: the mean pressure times v
     let mut energy = match vol {
-        Volumetric::MeanDilatation => v0 * 0.5 * mat.k * (j_bar - 1.0).powi(2),
+        Volumetric::MeanDilatation => v0 * 0.5 * kb * (j_bar - 1.0).powi(2),
         Volumetric::PerPoint => 0.0,
     };
     let mut k = k;
@@ -132,30 +159,27 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
     }
     let n3 = 3 * N;
     for q in 0..ng {
-        let b = &bmat[q];
         let jf = jac[q];
         let pq = match vol {
             Volumetric::MeanDilatation => p,
             Volumetric::PerPoint => {
-                energy += 0.5 * mat.k * (jf - 1.0).powi(2) * w0[q];
-                mat.k * (jf - 1.0)
+                energy += 0.5 * kb * (jf - 1.0).powi(2) * w0[q];
+                kb * (jf - 1.0)
             }
         };
         pv += pq * jf * w0[q];
         // the per-point rank-one term K J^2 (mean dilatation adds K / V0 dv dv after the loop)
         let kj2 = match vol {
             Volumetric::MeanDilatation => 0.0,
-            Volumetric::PerPoint => mat.k * jf * jf,
+            Volumetric::PerPoint => kb * jf * jf,
         };
-        let trb = b[0][0] + b[1][1] + b[2][2];
-        let mu = mat.g * jf.powf(-2.0 / 3.0);
-        let mut tau: M3 = [[0.0; 3]; 3];
-        for i in 0..3 {
-            for j in 0..3 {
-                tau[i][j] = mu * (b[i][j] - if i == j { trb / 3.0 } else { 0.0 });
-            }
-        }
-        energy += 0.5 * mat.g * (jf.powf(-2.0 / 3.0) * trb - 3.0) * w0[q];
+        let r = mat.update(
+            &fmat[q],
+            &hist.prev[q * hl..(q + 1) * hl],
+            &mut hist.next[q * hl..(q + 1) * hl],
+        );
+        let tau = &r.tau;
+        energy += r.energy * w0[q];
         let g = &gx[q];
         let w = w0[q];
         for i in 0..3 {
@@ -163,21 +187,22 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
                 sigma[i][j] += tau[i][j] * w; // Kirchhoff over V0 = Cauchy over v
             }
         }
+        let mut tg = [[0.0f64; 3]; N]; // tau . grad N_a (force and geometric stiffness)
         for a in 0..N {
             for i in 0..3 {
-                let t: f64 = (0..3).map(|j| tau[i][j] * g[a][j]).sum();
-                f[3 * a + i] += t * w;
+                tg[a][i] = (0..3).map(|j| tau[i][j] * g[a][j]).sum();
+                f[3 * a + i] += tg[a][i] * w;
                 gv[a][i] += jf * g[a][i] * w;
                 fv[a][i] += pq * jf * g[a][i] * w;
             }
         }
         if let Some(k) = k.as_deref_mut() {
-            let c1 = 2.0 / 3.0 * mu * trb;
+            let c1 = 2.0 / 3.0 * r.mu_alg * r.tr_b;
             let c2 = 2.0 / 3.0;
-            let mut tg = [[0.0f64; 3]; N]; // tau . grad N_a
+            let mut ta = [[0.0f64; 3]; N]; // tau_alg . grad N_a (material stiffness)
             for a in 0..N {
                 for i in 0..3 {
-                    tg[a][i] = (0..3).map(|j| tau[i][j] * g[a][j]).sum();
+                    ta[a][i] = (0..3).map(|j| r.tau_alg[i][j] * g[a][j]).sum();
                 }
             }
             for a in 0..N {
@@ -191,7 +216,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
                             let mut v = c1
                                 * (0.5 * gb[i] * ga[j] - gb[j] * ga[i] / 3.0
                                     + if i == j { 0.5 * gab } else { 0.0 })
-                                - c2 * (tg[a][i] * gb[j] + ga[i] * tg[bb][j]);
+                                - c2 * (ta[a][i] * gb[j] + ga[i] * ta[bb][j]);
                             if i == j {
                                 v += geo;
                             }
@@ -210,7 +235,7 @@ pub fn solid_element<E: Reference<N, 3>, const N: usize>(
         }
     }
     if let (Some(k), Volumetric::MeanDilatation) = (k, vol) {
-        let kv = mat.k / v0;
+        let kv = kb / v0;
         for a in 0..N {
             for i in 0..3 {
                 for bb in 0..N {

@@ -8,10 +8,9 @@
 pub mod continuum;
 pub mod follower;
 pub mod membrane;
-pub mod neo_hooke;
 pub mod tensor;
 
-pub use continuum::{solid_element, ElementStress, Inverted, Volumetric};
+pub use crate::material::NeoHooke;
+pub use continuum::{solid_element, solid_element_with, ElementStress, Inverted, Volumetric};
 pub use follower::pressure_face;
 pub use membrane::{fibre_direction, fibre_membrane, surface_basis, FibreLayer};
-pub use neo_hooke::NeoHooke;

@@ -6,9 +6,16 @@
 //! is held for a loading time t at temperature T, so G = G(t / aT(T)) from the Prony series
 //! (thesis eq. 2.9 with the WLF shift, eq. 2.4), and K follows from Poisson's ratio nu:
 //! K = 2 G (1 + nu) / (3 (1 - 2 nu)).
+//!
+//! As a [`Constitutive`] law it has no history; its isochoric Kirchhoff stress is
+//! tau = mu dev(b), mu = G J^(-2/3), b = F F^T, and its tangent is the structured form of
+//! [`crate::material`] with tau_alg = tau and mu_alg = mu.
 
+use super::{Constitutive, PointStress};
+use crate::solid::tensor::{det3, M3};
 use roadgrip_state::material::Material;
 
+/// The decoupled neo-Hookean solid.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NeoHooke {
     /// Shear modulus, Pa.
@@ -48,6 +55,41 @@ impl NeoHooke {
     /// Small-strain Poisson's ratio (3 K - 2 G) / (2 (3 K + G)).
     pub fn poisson(&self) -> f64 {
         (3.0 * self.k - 2.0 * self.g) / (2.0 * (3.0 * self.k + self.g))
+    }
+}
+
+impl Constitutive for NeoHooke {
+    fn bulk_modulus(&self) -> f64 {
+        self.k
+    }
+
+    fn history_len(&self) -> usize {
+        0
+    }
+
+    fn update(&self, f: &M3, _prev: &[f64], _next: &mut [f64]) -> PointStress {
+        let mut b: M3 = [[0.0; 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                b[i][j] = (0..3).map(|kk| f[i][kk] * f[j][kk]).sum();
+            }
+        }
+        let jf = det3(f);
+        let tr_b = b[0][0] + b[1][1] + b[2][2];
+        let mu = self.g * jf.powf(-2.0 / 3.0);
+        let mut tau: M3 = [[0.0; 3]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                tau[i][j] = mu * (b[i][j] - if i == j { tr_b / 3.0 } else { 0.0 });
+            }
+        }
+        PointStress {
+            tau,
+            tau_alg: tau,
+            mu_alg: mu,
+            tr_b,
+            energy: 0.5 * self.g * (jf.powf(-2.0 / 3.0) * tr_b - 3.0),
+        }
     }
 }
 
