@@ -86,6 +86,16 @@ fn check_cycle(m: &Material, omega: f64) {
     let loss = PI * gl * GAMMA0 * GAMMA0; // V = 1 m^3
     let tol = 0.01;
     let what = format!("{} at omega = {omega:.4e} rad/s", m.name);
+    let amp = c.in_phase.hypot(c.quadrature);
+    let amp_ref = gs.hypot(gl) * GAMMA0;
+    let (delta, delta_ref) = (c.quadrature.atan2(c.in_phase), gl.atan2(gs));
+    println!(
+        "{what}: relative error of S:dE {:+.2e}, dashpot {:+.2e}, |tau_12| {:+.2e}, delta {:+.2e}",
+        c.work / loss - 1.0,
+        c.dashpot / loss - 1.0,
+        amp / amp_ref - 1.0,
+        delta / delta_ref - 1.0
+    );
     assert!(
         (c.work / loss - 1.0).abs() < tol,
         "{what}: cycle integral of S:dE {:.6e} vs pi G'' gamma0^2 {loss:.6e}",
@@ -96,13 +106,10 @@ fn check_cycle(m: &Material, omega: f64) {
         "{what}: dashpot dissipation {:.6e} vs pi G'' gamma0^2 {loss:.6e}",
         c.dashpot
     );
-    let amp = c.in_phase.hypot(c.quadrature);
-    let amp_ref = gs.hypot(gl) * GAMMA0;
     assert!(
         (amp / amp_ref - 1.0).abs() < tol,
         "{what}: stress amplitude {amp:.6e} vs |G*| gamma0 {amp_ref:.6e}"
     );
-    let (delta, delta_ref) = (c.quadrature.atan2(c.in_phase), gl.atan2(gs));
     assert!(
         (delta / delta_ref - 1.0).abs() < tol,
         "{what}: phase lag {delta:.6} vs atan(G''/G') {delta_ref:.6} rad"
@@ -190,6 +197,11 @@ fn test_maxwell_block_hex8_cyclic_shear_dissipation_equals_pi_g2_gamma2_v() {
         std::mem::swap(&mut prev, &mut next);
     }
     let loss = PI * m.complex(omega).1 * GAMMA0 * GAMMA0 * vol;
+    println!(
+        "hex8 block at {omega} rad/s: relative error of the nodal work {:+.2e}, dashpot {:+.2e}",
+        work / loss - 1.0,
+        dashpot / loss - 1.0
+    );
     assert!(
         (work / loss - 1.0).abs() < 0.01,
         "nodal work per cycle {work:.6e} J vs pi G'' gamma0^2 V {loss:.6e} J"
@@ -213,12 +225,14 @@ fn relaxation_after_step(m: &Material, v: &Viscoelastic, a_t: f64, t_c: f64) {
     );
     std::mem::swap(&mut prev, &mut next);
     let mut t = 0.0;
+    let mut worst = 0.0f64;
     // log-spaced times from 1e-7 s to 1e6 s, 4 per decade: uneven steps
     for i in 0..=52 {
         let t_next = 10f64.powf(-7.0 + 0.25 * i as f64);
         let r = v.step_shifted(t_next - t, a_t).update(&f, &prev, &mut next);
         t = t_next;
         let g = m.relaxation_at(t, t_c);
+        worst = worst.max((r.tau[0][1] / GAMMA0 / g - 1.0).abs());
         assert!(
             (r.tau[0][1] / GAMMA0 / g - 1.0).abs() < 0.005,
             "{} at {t_c} degC, t = {t:.3e} s: tau_12 / gamma0 {:.6e} vs G(t) {g:.6e} Pa",
@@ -227,6 +241,10 @@ fn relaxation_after_step(m: &Material, v: &Viscoelastic, a_t: f64, t_c: f64) {
         );
         std::mem::swap(&mut prev, &mut next);
     }
+    println!(
+        "{} at {t_c} degC (a_T = {a_t:.4e}): largest relative error of G(t), 1e-7..1e6 s: {worst:.2e}",
+        m.name
+    );
 }
 
 #[test]
