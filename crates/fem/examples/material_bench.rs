@@ -1,16 +1,13 @@
 //! Gauss-point updates per second of the viscoelastic rubber with 8 and 12 Prony terms (and of
 //! neo-Hooke for scale), single thread: `cargo run --release -p roadgrip-fem --example
 //! material_bench`. Each update reads one point's previous history and writes its new one
-//! (double-buffered over a block of points the size of a mid-size mesh's, so the history
-//! streams through memory as in a real assembly).
+//! (double-buffered), over a block of 1 000 points (history in cache) and of 200 000 points
+//! (history streamed through memory, as in the assembly of a 25 000-element mesh).
 
 use roadgrip_fem::material::{Constitutive, NeoHooke, Viscoelastic};
 use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
 use std::hint::black_box;
 use std::time::Instant;
-
-/// Points per pass (80k hex8 elements' worth would be 640k; 100k keeps the run short).
-const POINTS: usize = 100_000;
 
 fn rubber(n_terms: usize) -> Material {
     let s = |value| Sourced {
@@ -50,15 +47,16 @@ fn gradient(p: usize, pass: usize) -> [[f64; 3]; 3] {
     ]
 }
 
-/// Updates per second of `law` over `passes` passes of `POINTS` points.
-fn rate<M: Constitutive>(law: &M, passes: usize) -> f64 {
+/// Updates per second of `law` over passes over `points` points, 4 million updates in all.
+fn rate<M: Constitutive>(law: &M, points: usize) -> f64 {
+    let passes = 4_000_000 / points;
     let len = law.history_len();
-    let mut prev = vec![0.0; POINTS * len];
-    let mut next = vec![0.0; POINTS * len];
+    let mut prev = vec![0.0; points * len];
+    let mut next = vec![0.0; points * len];
     let mut sink = 0.0;
     let t0 = Instant::now();
     for pass in 0..passes {
-        for p in 0..POINTS {
+        for p in 0..points {
             let r = law.update(
                 &gradient(p, pass),
                 &prev[p * len..(p + 1) * len],
@@ -70,32 +68,38 @@ fn rate<M: Constitutive>(law: &M, passes: usize) -> f64 {
     }
     let secs = t0.elapsed().as_secs_f64();
     black_box(sink);
-    (passes * POINTS) as f64 / secs
+    (passes * points) as f64 / secs
 }
 
 fn main() {
-    let passes = 20;
     let nh = NeoHooke::from_g_nu(1.0e6, 0.45);
-    println!(
-        "neo-Hooke (no history):   {:.2e} updates/s",
-        rate(&nh, passes)
-    );
+    let sizes = [1_000, 200_000];
+    let show = |name: &str, r: [f64; 2]| {
+        println!(
+            "{name:<26} {:.2e} updates/s (in cache), {:.2e} updates/s (streamed)",
+            r[0], r[1]
+        );
+    };
+    show("neo-Hooke (no history)", sizes.map(|n| rate(&nh, n)));
     for n in [8, 12] {
         let v = Viscoelastic::from_material(&rubber(n), 30.0).expect("a valid material");
         let step = v.step(1e-3);
-        let r = rate(&step, passes);
-        // the per-step coefficients (one exp per term), made once per element and step
+        show(
+            &format!("viscoelastic, {n} terms"),
+            sizes.map(|p| rate(&step, p)),
+        );
+        // the per-step coefficients (one exp and one expm1 per term), once per element and step
+        let reps = 200_000;
         let t0 = Instant::now();
-        let reps = 100_000;
         let mut g = 0.0;
         for i in 0..reps {
             g += v.step(1e-3 * (1.0 + 1e-6 * i as f64)).g_alg();
         }
         black_box(g);
-        let coeff = reps as f64 / t0.elapsed().as_secs_f64();
         println!(
-            "viscoelastic, {n:2} terms:  {r:.2e} updates/s ({} f64 history per point); \
-             step coefficients {coeff:.2e}/s",
+            "{:<26} {:.2e} per s ({} f64 of history per point)",
+            format!("  step coefficients, {n}"),
+            reps as f64 / t0.elapsed().as_secs_f64(),
             v.history_len()
         );
     }

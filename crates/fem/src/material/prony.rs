@@ -228,17 +228,19 @@ impl Constitutive for ViscoelasticStep<'_> {
         let c = right_gram(f);
         let tr_c = c[0] + c[1] + c[2];
         let ci = inverse(&c, jf * jf);
-        let mu0 = m.g0 * jf.powf(-2.0 / 3.0);
+        let j23 = jf.powf(-2.0 / 3.0);
+        let mu0 = m.g0 * j23;
         // S_0 = mu0 (I - tr C / 3 C^-1)
         let s0: Sym =
             std::array::from_fn(|i| mu0 * (if i < 3 { 1.0 } else { 0.0 } - tr_c / 3.0 * ci[i]));
+        let ds0: Sym = std::array::from_fn(|i| s0[i] - prev[i]);
         let mut s: Sym = s0.map(|v| m.gamma_inf * v);
-        for k in 0..m.n {
-            let o = 6 * (1 + k);
+        let branches = prev[6..].chunks_exact(6).zip(next[6..].chunks_exact_mut(6));
+        let coefficients = self.decay.iter().zip(&self.gain);
+        for ((hp, hn), (&e, &g)) in branches.zip(coefficients) {
             for i in 0..6 {
-                let h = self.decay[k] * prev[o + i] + self.gain[k] * (s0[i] - prev[i]);
-                next[o + i] = h;
-                s[i] += h;
+                hn[i] = e * hp[i] + g * ds0[i];
+                s[i] += hn[i];
             }
         }
         next[..6].copy_from_slice(&s0);
@@ -265,7 +267,7 @@ impl Constitutive for ViscoelasticStep<'_> {
             tau_alg,
             mu_alg,
             tr_b: tr_c,
-            energy: self.g_alg * 0.5 * m.g0 * (jf.powf(-2.0 / 3.0) * tr_c - 3.0) + ddot(&h, &e),
+            energy: self.g_alg * 0.5 * m.g0 * (j23 * tr_c - 3.0) + ddot(&h, &e),
         }
     }
 }
