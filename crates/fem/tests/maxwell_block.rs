@@ -180,11 +180,13 @@ fn test_maxwell_block_hex8_cyclic_shear_dissipation_equals_pi_g2_gamma2_v() {
         )
         .unwrap();
         assert!((st.j_bar - 1.0).abs() < 1e-12, "simple shear is isochoric");
-        // 8 equal Gauss weights of a cube
-        let d: f64 = next
+        // the kernel's sum against the points' rates with the 8 equal weights of a cube
+        let d = st.dissipation_w;
+        let d_points: f64 = next
             .chunks_exact(v.history_len())
             .map(|h| v.dissipation_rate(v.a_t, h) * vol / 8.0)
             .sum();
+        assert!((d - d_points).abs() <= 1e-12 * d_points);
         if n > warm * STEPS {
             for a in 0..8 {
                 for i in 0..3 {

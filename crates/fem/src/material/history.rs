@@ -38,7 +38,7 @@ impl History<'static> {
 /// number of whole Voigt blocks (one Gauss point or a whole element).
 pub fn rotate_history(hist: &mut [f64], r: &M3) {
     assert!(
-        hist.len() % 6 == 0,
+        hist.len().is_multiple_of(6),
         "a history is whole Voigt blocks of 6, got {} values",
         hist.len()
     );

@@ -63,4 +63,7 @@ pub trait Constitutive {
     /// Update one Gauss point: deformation gradient `f`, previous history `prev`, new
     /// history written to `next` (both `history_len()` long). No allocation.
     fn update(&self, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress;
+    /// Dissipation rate of a Gauss point with history `hist` (as `update` wrote it), W per m^3
+    /// of reference volume; zero for an elastic law.
+    fn dissipation_rate(&self, hist: &[f64]) -> f64;
 }

@@ -91,6 +91,10 @@ impl Constitutive for NeoHooke {
             energy: 0.5 * self.g * (jf.powf(-2.0 / 3.0) * tr_b - 3.0),
         }
     }
+
+    fn dissipation_rate(&self, _hist: &[f64]) -> f64 {
+        0.0
+    }
 }
 
 #[cfg(test)]

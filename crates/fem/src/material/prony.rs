@@ -17,6 +17,8 @@
 //! S_iso = gamma_inf S_0 + sum_k h_k,   tau = F S_iso F^T (isochoric Kirchhoff, Pa),
 //!
 //! so that a step strain held from t = 0 gives S_iso(t) = G(t) / G_0 S_0 (thesis eq. 2.9).
+//! (The h_k are combinations of S_0 at earlier deformations, so tau is deviatoric only in the
+//! elastic limits; its trace is part of the pressure the Cauchy stress reports.)
 //! Temperature enters through the relaxation times, tau_k(T) = a_T tau_k(T_ref), with
 //! log10 a_T = -c1 (T - T_ref) / (c2 + T - T_ref) (WLF, thesis eq. 2.6).
 //!
@@ -34,7 +36,7 @@
 //! Dashpot dissipation rate per unit reference volume (W/m^3; the small-strain form is thesis
 //! eq. 4.36-4.40): D = sum_k |h_k|^2 / (2 g_k tau_k(T)), |.| the Frobenius norm.
 
-use super::sym::{congruence, ddot, inverse, right_gram, Sym};
+use super::sym::{congruence, ddot, full, inverse, right_gram, Sym};
 use super::{Constitutive, PointStress};
 use crate::solid::tensor::{det3, M3};
 use roadgrip_state::material::{Material, Wlf};
@@ -88,6 +90,8 @@ pub struct ViscoelasticStep<'a> {
     gain: [f64; MAX_TERMS],
     /// g_alg = gamma_inf + sum_k gamma_k c_k
     g_alg: f64,
+    /// The shift factor a_T of the step.
+    a_t: f64,
 }
 
 impl Viscoelastic {
@@ -171,6 +175,7 @@ impl Viscoelastic {
             decay,
             gain,
             g_alg,
+            a_t,
         }
     }
 
@@ -244,12 +249,7 @@ impl Constitutive for ViscoelasticStep<'_> {
             }
         }
         next[..6].copy_from_slice(&s0);
-        let tv = congruence(f, &s);
-        let tau: M3 = [
-            [tv[0], tv[3], tv[5]],
-            [tv[3], tv[1], tv[4]],
-            [tv[5], tv[4], tv[2]],
-        ];
+        let tau = full(&congruence(f, &s));
         // tau_alg = g_alg mu0 dev(b), formed from b directly (tr b = tr C)
         let mu_alg = self.g_alg * mu0;
         let mut tau_alg: M3 = [[0.0; 3]; 3];
@@ -269,5 +269,9 @@ impl Constitutive for ViscoelasticStep<'_> {
             tr_b: tr_c,
             energy: self.g_alg * 0.5 * m.g0 * (j23 * tr_c - 3.0) + ddot(&h, &e),
         }
+    }
+
+    fn dissipation_rate(&self, hist: &[f64]) -> f64 {
+        self.mat.dissipation_rate(self.a_t, hist)
     }
 }

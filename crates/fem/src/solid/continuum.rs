@@ -41,8 +41,12 @@ pub struct ElementStress {
     pub cauchy: [f64; 6],
     /// Mean dilatation v / V0.
     pub j_bar: f64,
-    /// Strain energy of the element, J.
+    /// Strain energy of the element, J (for an inelastic law: the step's incremental
+    /// potential, up to a constant).
     pub energy: f64,
+    /// Dissipation rate of the element after the update, sum_gp D w0 (W): the dashpot rate of
+    /// the viscoelastic rubber, zero for neo-Hooke.
+    pub dissipation_w: f64,
 }
 
 /// An element turned inside out (det F <= 0 or a non-positive reference Jacobian).
@@ -153,6 +157,7 @@ pub fn solid_element_with<E: Reference<N, 3>, const N: usize, M: Constitutive>(
         Volumetric::MeanDilatation => v0 * 0.5 * kb * (j_bar - 1.0).powi(2),
         Volumetric::PerPoint => 0.0,
     };
+    let mut dissipation_w = 0.0;
     let mut k = k;
     if let Some(k) = k.as_deref_mut() {
         k.iter_mut().for_each(|x| *x = 0.0);
@@ -180,6 +185,7 @@ pub fn solid_element_with<E: Reference<N, 3>, const N: usize, M: Constitutive>(
         );
         let tau = &r.tau;
         energy += r.energy * w0[q];
+        dissipation_w += mat.dissipation_rate(&hist.next[q * hl..(q + 1) * hl]) * w0[q];
         let g = &gx[q];
         let w = w0[q];
         for i in 0..3 {
@@ -257,6 +263,7 @@ pub fn solid_element_with<E: Reference<N, 3>, const N: usize, M: Constitutive>(
         cauchy,
         j_bar,
         energy,
+        dissipation_w,
     })
 }
 
