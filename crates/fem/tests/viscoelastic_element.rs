@@ -67,21 +67,22 @@ fn loaded_history<E: Reference<N, 3>, const N: usize>(
     prev
 }
 
-/// Central differences of the force and of the incremental potential against the analytic
-/// tangent and force, at a finite deformation with a loaded history held fixed.
-fn fd_check<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N], vol: Volumetric) {
-    let v = Viscoelastic::from_material(&synthetic_rubber(), 30.0).unwrap();
-    let prev = loaded_history::<E, N>(&v, x0);
-    let law = v.step(4.0e-3);
-    // the step's tangent differs from the instantaneous one: the check sees the factor
-    assert!(law.g_alg() < 0.9 && law.g_alg() > v.gamma_inf);
+/// Central differences of the force and of the energy (the step's incremental potential for
+/// an inelastic law) against the analytic tangent and force of `law`, at a finite deformation
+/// with the history `prev` held fixed.
+fn fd_check<E: Reference<N, 3>, const N: usize, M: Constitutive>(
+    law: &M,
+    prev: &[f64],
+    x0: &[[f64; 3]; N],
+    vol: Volumetric,
+) {
     let mut scratch = vec![0.0; prev.len()];
     let mut eval = |u: &[[f64; 3]; N], f: &mut [f64], k: Option<&mut [f64]>| {
         let hist = History {
-            prev: &prev,
+            prev,
             next: &mut scratch,
         };
-        solid_element_with::<E, N, _>(&law, vol, x0, u, hist, f, k).unwrap()
+        solid_element_with::<E, N, M>(law, vol, x0, u, hist, f, k).unwrap()
     };
     let x = deform(x0, 1.0);
     let n3 = 3 * N;
@@ -99,7 +100,7 @@ fn fd_check<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N], vol: Volumet
             let mut xm = x;
             xm[b][j] -= h;
             let em = eval(&xm, &mut fm, None);
-            // the force is the gradient of the step's incremental potential
+            // the force is the gradient of the energy
             let fd_e = (ep.energy - em.energy) / (2.0 * h);
             assert!(
                 (fd_e - f[3 * b + j]).abs() < 1e-5 * scale,
@@ -121,16 +122,34 @@ fn fd_check<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N], vol: Volumet
     }
 }
 
+/// The viscoelastic check: a loaded history, a step whose tangent is not the glassy one.
+fn fd_check_viscoelastic<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N]) {
+    let v = Viscoelastic::from_material(&synthetic_rubber(), 30.0).unwrap();
+    let prev = loaded_history::<E, N>(&v, x0);
+    let law = v.step(4.0e-3);
+    assert!(law.g_alg() < 0.9 && law.g_alg() > v.gamma_inf);
+    for vol in [Volumetric::MeanDilatation, Volumetric::PerPoint] {
+        fd_check::<E, N, _>(&law, &prev, x0, vol);
+    }
+}
+
 #[test]
 fn test_viscoelastic_hex8_tangent_matches_central_differences_with_loaded_history() {
-    fd_check::<Hex8, 8>(&HEX, Volumetric::MeanDilatation);
-    fd_check::<Hex8, 8>(&HEX, Volumetric::PerPoint);
+    fd_check_viscoelastic::<Hex8, 8>(&HEX);
 }
 
 #[test]
 fn test_viscoelastic_wedge6_tangent_matches_central_differences_with_loaded_history() {
-    fd_check::<Wedge6, 6>(&wedge(), Volumetric::MeanDilatation);
-    fd_check::<Wedge6, 6>(&wedge(), Volumetric::PerPoint);
+    fd_check_viscoelastic::<Wedge6, 6>(&wedge());
+}
+
+#[test]
+fn test_neo_hooke_hex8_and_wedge6_tangent_matches_central_differences_of_the_force() {
+    let nh = NeoHooke { g: 1.0e6, k: 5.0e7 };
+    for vol in [Volumetric::MeanDilatation, Volumetric::PerPoint] {
+        fd_check::<Hex8, 8, _>(&nh, &[], &HEX, vol);
+        fd_check::<Wedge6, 6, _>(&nh, &[], &wedge(), vol);
+    }
 }
 
 /// Force, tangent, stress and energy of `law` through the generic kernel and of neo-Hooke

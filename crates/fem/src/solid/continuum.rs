@@ -268,12 +268,15 @@ pub fn solid_element_with<E: Reference<N, 3>, const N: usize, M: Constitutive>(
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
     use super::*;
-    use crate::shape::{Hex8, Wedge6};
+    use crate::shape::Hex8;
+
+    // The tangents of this kernel (neo-Hooke and the viscoelastic rubber, hex8 and wedge6)
+    // are checked against finite differences in `crates/fem/tests/viscoelastic_element.rs`.
 
     /// A distorted hex8 (positive Jacobian everywhere).
-    pub fn distorted_hex() -> [[f64; 3]; 8] {
+    fn distorted_hex() -> [[f64; 3]; 8] {
         [
             [0.0, 0.0, 0.0],
             [1.1, 0.05, -0.02],
@@ -284,73 +287,6 @@ pub(crate) mod tests {
             [1.15, 1.0, 0.95],
             [0.0, 0.95, 1.1],
         ]
-    }
-
-    /// A smooth displacement field of the nodes (a finite deformation).
-    fn deform<const N: usize>(x0: &[[f64; 3]; N], t: f64) -> [[f64; 3]; N] {
-        std::array::from_fn(|a| {
-            let (p, s) = (x0[a], a as f64);
-            [
-                t * (0.2 * p[1] + 0.05 * (1.3 * s).sin()),
-                t * (-0.1 * p[0] + 0.04 * (0.7 * s).cos()),
-                t * (0.15 * p[2] + 0.03 * (2.1 * s).sin()),
-            ]
-        })
-    }
-
-    fn fd_check<E: Reference<N, 3>, const N: usize>(x0: &[[f64; 3]; N], vol: Volumetric) {
-        let mat = NeoHooke { g: 1.0e6, k: 5.0e7 };
-        let x = deform(x0, 1.0);
-        let n3 = 3 * N;
-        let mut f = vec![0.0; n3];
-        let mut k = vec![0.0; n3 * n3];
-        let st = solid_element::<E, N>(&mat, vol, x0, &x, &mut f, Some(&mut k)).unwrap();
-        let h = 1e-7;
-        let mut fp = vec![0.0; n3];
-        let mut fm = vec![0.0; n3];
-        let mut scale = 0.0f64;
-        k.iter().for_each(|v| scale = scale.max(v.abs()));
-        for b in 0..N {
-            for j in 0..3 {
-                let mut xp = x;
-                xp[b][j] += h;
-                let ep = solid_element::<E, N>(&mat, vol, x0, &xp, &mut fp, None).unwrap();
-                let mut xm = x;
-                xm[b][j] -= h;
-                let em = solid_element::<E, N>(&mat, vol, x0, &xm, &mut fm, None).unwrap();
-                // the force is the gradient of the energy
-                let fd_e = (ep.energy - em.energy) / (2.0 * h);
-                assert!(
-                    (fd_e - f[3 * b + j]).abs() < 1e-5 * scale,
-                    "dPi/dx {fd_e} vs f {}",
-                    f[3 * b + j]
-                );
-                for r in 0..n3 {
-                    let fd = (fp[r] - fm[r]) / (2.0 * h);
-                    let an = k[r * n3 + 3 * b + j];
-                    assert!(
-                        (fd - an).abs() < 1e-6 * scale,
-                        "K[{r}][{}]: analytic {an} vs FD {fd}",
-                        3 * b + j
-                    );
-                }
-            }
-        }
-        assert!(st.j_bar > 0.0);
-    }
-
-    #[test]
-    fn test_hex8_tangent_matches_finite_differences_of_the_force() {
-        fd_check::<Hex8, 8>(&distorted_hex(), Volumetric::MeanDilatation);
-        fd_check::<Hex8, 8>(&distorted_hex(), Volumetric::PerPoint);
-    }
-
-    #[test]
-    fn test_wedge6_tangent_matches_finite_differences_of_the_force() {
-        let h = distorted_hex();
-        let w = [h[0], h[1], h[3], h[4], h[5], h[7]];
-        fd_check::<Wedge6, 6>(&w, Volumetric::MeanDilatation);
-        fd_check::<Wedge6, 6>(&w, Volumetric::PerPoint);
     }
 
     #[test]
