@@ -1,12 +1,12 @@
 //! tire-static in the chain: a small tire mesh written as a state file, run through the
 //! structure stage via files, and its footprint state read back as the next stages would.
 
+use roadgrip_mechanics::toy::ToyTire;
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::{read_document, write_document, Document, RunOutcome};
 use roadgrip_structure::cli::{run, Args, CaseArgs, RunArgs};
-use roadgrip_structure::toy::ToyTire;
 
 #[test]
 fn test_chain_structure_toy_tire_footprint_state_reads_back() {

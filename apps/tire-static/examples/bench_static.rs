@@ -6,9 +6,9 @@
 
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_fem::sparse::{nested_dissection_dofs, DirectSolver, Factorisation, FillOrdering};
-use roadgrip_structure::assembly::LoadAt;
-use roadgrip_structure::newton::Ordering;
-use roadgrip_structure::tire::{TireMaterials, TireModel};
+use roadgrip_mechanics::assembly::LoadAt;
+use roadgrip_mechanics::newton::Ordering;
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_tiremesh::mesh::{build, RevolveOptions};
 use std::time::Instant;
 
@@ -41,7 +41,7 @@ fn main() {
         tm.model.contact.as_ref().unwrap().nodes.len(),
         tm.model.pressure_faces.len()
     );
-    let sys = roadgrip_structure::assembly::System::new(&tm.model);
+    let sys = roadgrip_mechanics::assembly::System::new(&tm.model);
     let mut k = roadgrip_fem::sparse::CscMatrix::zeros(sys.pattern.clone());
     let mut r = vec![0.0; tm.model.n_dofs()];
     let u = vec![0.0; tm.model.n_dofs()];
@@ -53,7 +53,7 @@ fn main() {
                 pressure: 0.0,
                 road_force: 0.0,
             },
-            roadgrip_structure::assembly::TangentKind::Symmetric,
+            roadgrip_mechanics::newton::TangentKind::Symmetric,
             &mut r,
             Some(&mut k),
         )
@@ -71,7 +71,7 @@ fn main() {
             pressure: 2e5,
             road_force: 0.0,
         },
-        roadgrip_structure::assembly::TangentKind::Symmetric,
+        roadgrip_mechanics::newton::TangentKind::Symmetric,
         &mut r,
         None,
     )

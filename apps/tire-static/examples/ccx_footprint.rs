@@ -17,13 +17,13 @@
 
 use clap::Parser;
 use roadgrip_fem::solid::{NeoHooke, Volumetric};
+use roadgrip_mechanics::newton::{Options, Ordering, Tangent};
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_structure::ccx_deck::{DeckOptions, HexElement};
 use roadgrip_structure::ccx_footprint::ccx_footprint;
 use roadgrip_structure::footprint::{run_static, StaticCase};
-use roadgrip_structure::newton::{Options, Ordering, Tangent};
 use roadgrip_structure::output::write_print;
-use roadgrip_structure::tire::{TireMaterials, TireModel};
 use roadgrip_tiremesh::mesh::{build, RevolveOptions};
 use std::path::PathBuf;
 use std::time::Instant;
@@ -194,7 +194,12 @@ fn main() {
         .as_ref()
         .map(|r| r.0.inflated_radius_m)
         .or_else(|| a.touch_radius.as_deref().map(|t| q(t, Dimension::Length)));
-    let z0 = m.contact.as_ref().expect("a tire model has a road").z0;
+    let z0 = m
+        .contact
+        .as_ref()
+        .expect("a tire model has a road")
+        .road
+        .z0_m();
     let through = if a.displacement_control {
         let d = a
             .through_deflection

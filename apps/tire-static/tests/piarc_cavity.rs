@@ -7,10 +7,10 @@
 
 use roadgrip_fem::shape::{Quad4, Tri3};
 use roadgrip_fem::solid::{pressure_face, NeoHooke};
+use roadgrip_mechanics::model::Face;
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_state::tire_mesh::sets;
 use roadgrip_structure::cli::Mesher;
-use roadgrip_structure::model::Face;
-use roadgrip_structure::tire::{TireMaterials, TireModel};
 use std::collections::{HashMap, HashSet};
 use tire_static::TireMesher;
 

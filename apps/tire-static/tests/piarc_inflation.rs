@@ -7,9 +7,10 @@
 //! misplaced belts were compressed by as much as they were stretched in the crown).
 
 use roadgrip_fem::solid::{fibre_direction, fibre_membrane, NeoHooke};
+use roadgrip_mechanics::load_path::{RoadControl, Solver, Target};
+use roadgrip_mechanics::newton::Options;
+use roadgrip_mechanics::tire::{layer_kind, TireMaterials, TireModel};
 use roadgrip_structure::cli::Mesher;
-use roadgrip_structure::newton::{Options, Road, Solver, Target};
-use roadgrip_structure::tire::{layer_kind, TireMaterials, TireModel};
 use tire_static::TireMesher;
 
 #[test]
@@ -36,7 +37,7 @@ fn test_piarc_inflates_to_200_kpa_with_the_crown_cords_in_tension() {
             Target {
                 pressure: 2.0e5,
                 fixed_scale: 1.0,
-                road: Some(Road::Height(0.0)),
+                road: Some(RoadControl::Height(0.0)),
             },
         )
         .expect("the PIARC tire inflates to 200 kPa");

@@ -55,6 +55,17 @@ pub struct Footprint {
     /// The rubber as loaded: shear modulus G(t/aT) at the loading time and temperature, Pa.
     pub rubber_shear_modulus_pa: f64,
     pub rubber_bulk_modulus_pa: f64,
+    /// Young's modulus of each rebar layer as the model used it (the mesh's layer order), Pa.
+    pub rebar_youngs_pa: Vec<f64>,
+    /// Penalty stiffness of the road contact, Pa/m, and the half-width of the band around
+    /// first touch where its law is smoothed, m.
+    pub contact_penalty_pa_m: f64,
+    pub contact_smoothing_m: f64,
+    /// The `roadgrip.tire-mesh` document this footprint was computed on, relative to the
+    /// footprint's directory (`tire_mesh.ron`): with the moduli and the contact above, what a
+    /// later stage needs to rebuild the same model. `None` for a footprint not computed on a
+    /// mesh (a synthetic one).
+    pub mesh_file: Option<String>,
     pub loading_time_s: f64,
     pub temperature_c: f64,
     /// Radius of the inflated, unloaded tire at the bottom, m.
@@ -76,7 +87,8 @@ pub struct Footprint {
 
 impl StateKind for Footprint {
     const SCHEMA: &'static str = "roadgrip.footprint";
-    const VERSION: u32 = 1;
+    /// 2: the mesh file, rebar moduli and contact law of the model.
+    const VERSION: u32 = 2;
 }
 
 impl Footprint {
@@ -92,6 +104,31 @@ impl Footprint {
                     im.pressure_pa.len(),
                     im.nx * im.ny
                 ),
+            ));
+        }
+        if !(self.contact_penalty_pa_m >= 0.0 && self.contact_smoothing_m >= 0.0) {
+            return Err(StateError::invalid(
+                context,
+                "contact_penalty_pa_m",
+                "and contact_smoothing_m must be >= 0 (Pa/m, m)",
+            ));
+        }
+        if let Some(i) = self
+            .rebar_youngs_pa
+            .iter()
+            .position(|&e| !(e > 0.0 && e.is_finite()))
+        {
+            return Err(StateError::invalid(
+                context,
+                format!("rebar_youngs_pa[{i}]"),
+                "must be a positive modulus in Pa",
+            ));
+        }
+        if self.mesh_file.as_deref() == Some("") {
+            return Err(StateError::invalid(
+                context,
+                "mesh_file",
+                "is empty: name the tire mesh file (relative to the footprint's directory)",
             ));
         }
         for (i, p) in self.load_deflection.iter().enumerate() {
@@ -129,6 +166,10 @@ mod tests {
             inflation_pa: 2.0e5,
             rubber_shear_modulus_pa: 1.9e6,
             rubber_bulk_modulus_pa: 1.8e7,
+            rebar_youngs_pa: vec![2.0e11, 4.0e9],
+            contact_penalty_pa_m: 5.0e9,
+            contact_smoothing_m: 1.0e-5,
+            mesh_file: Some("tire_mesh.ron".into()),
             loading_time_s: 120.0,
             temperature_c: 20.0,
             inflated_radius_m: 0.32,
@@ -161,6 +202,18 @@ mod tests {
             parse_document(std::path::Path::new("f.ron"), &text).unwrap();
         assert_eq!(back.payload, doc.payload);
         assert!(back.payload.validate("f.ron").is_ok());
+    }
+
+    #[test]
+    fn footprint_with_a_negative_rebar_modulus_or_empty_mesh_file_is_refused() {
+        let mut f = sample();
+        f.rebar_youngs_pa[1] = -1.0;
+        let e = f.validate("f.ron").unwrap_err().to_string();
+        assert!(e.contains("rebar_youngs_pa[1]"), "{e}");
+        let mut f = sample();
+        f.mesh_file = Some(String::new());
+        let e = f.validate("f.ron").unwrap_err().to_string();
+        assert!(e.contains("mesh_file"), "{e}");
     }
 
     #[test]

@@ -29,10 +29,10 @@
 //! Node `i` of the model is ccx node `i + 1`, solid `e` is element `e + 1`, membranes follow
 //! the solids.
 
-use crate::model::{Face, FibreReference, Model, Solid};
 use roadgrip_fem::shape::{Quad4, Reference};
 use roadgrip_fem::solid::tensor::{cross, norm};
 use roadgrip_fem::solid::{fibre_direction, surface_basis};
+use roadgrip_mechanics::model::{Face, FibreReference, Model, Solid};
 use std::collections::HashMap;
 use std::fmt::Write;
 
@@ -331,7 +331,7 @@ pub fn write_deck(
         }
         let pad = 0.25 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-3);
         let (x0, x1, y0, y1) = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad);
-        let (zt, zb) = (c.z0, c.z0 - pad);
+        let (zt, zb) = (c.road.z0_m(), c.road.z0_m() - pad);
         s.push_str("*NODE, NSET=PLATE\n");
         let corners = [
             [x0, y0, zb],
@@ -439,8 +439,8 @@ pub fn write_deck(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::meshgen::{Grid, Side};
     use roadgrip_fem::solid::NeoHooke;
+    use roadgrip_mechanics::meshgen::{Grid, Side};
 
     fn block() -> (Model, Vec<Face>) {
         let g = Grid::block([1, 1, 1], [1.0, 1.0, 1.0]);

@@ -12,8 +12,8 @@ use crate::ccx_deck::{
     write_deck, DeckError, DeckOptions, RoadDrive, RoadLoad, CONTACT_SET, ROAD_SET,
 };
 use crate::ccx_results::{read_ccx, run_ccx, CcxError, DatBlock, DatFile};
-use crate::footprint::{measure, Patch};
-use crate::tire::TireModel;
+use roadgrip_mechanics::patch::{measure, Patch};
+use roadgrip_mechanics::tire::TireModel;
 use std::path::Path;
 
 /// Penetration of the lowest contact node at the first touch, m (as roadgrip's run).
@@ -136,7 +136,7 @@ pub fn ccx_footprint(
             (-lowest(tm, &u), inflation.wall_s)
         }
     };
-    let rise = (-touch + TOUCH_M) - c.z0;
+    let rise = (-touch + TOUCH_M) - c.road.z0_m();
     log(&format!(
         "ccx: first touch at radius {:.2} mm; footprint run",
         1e3 * touch
@@ -239,7 +239,7 @@ pub fn ccx_footprint(
                 (u, ra + w * (rb - ra), tb)
             }
         };
-        let z_road = c.z0 + road_uz;
+        let z_road = c.road.z0_m() + road_uz;
         let patch = measure(tm, &u, z_road, c.penalty_pa_m);
         let mut area = std::collections::HashMap::new();
         for (n, a) in c.nodes.iter().zip(&c.areas) {

@@ -15,11 +15,11 @@
 //! it in through [`Mesher`], and without one those inputs fail with a clear message.
 
 use crate::footprint::{node_pressures, run_static, StaticCase, StaticFailure, StaticResult};
-use crate::newton::{Options, Ordering, Tangent};
 use crate::output::{footprint_document, footprint_table, write_curves, write_print, write_vtu};
-use crate::tire::{layer_kind, TireMaterials, TireModel};
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_fem::sparse::DirectSolver;
+use roadgrip_mechanics::newton::{Options, Ordering, Tangent};
+use roadgrip_mechanics::tire::{layer_kind, TireMaterials, TireModel};
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -434,6 +434,9 @@ fn create_dir(out: &Path) -> Result<(), StateError> {
     })
 }
 
+/// The tire mesh a run used, written beside its footprint.
+pub const MESH_FILE: &str = "tire_mesh.ron";
+
 fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut prov = ProvenanceBuilder::new("tire-static", env!("CARGO_PKG_VERSION"));
@@ -469,7 +472,11 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
         options: options(c),
     };
     let state_path = out.join("footprint.ron");
-    let rubber = (r.rubber.g, r.rubber.k);
+    // the mesh the footprint belongs to, beside it, so a later stage rebuilds the same model
+    write_document(
+        &out.join(MESH_FILE),
+        &Document::new(r.mesh.clone(), prov.finish(RunOutcome::Completed)),
+    )?;
     let loading = (r.loading_time, r.temperature);
     let log = |s: &str| {
         if c.verbose {
@@ -490,7 +497,7 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
                 steps: vec![],
                 timing: Default::default(),
             });
-            let doc = footprint_document(&tm, &res, vec![], r.pressure, rubber, loading);
+            let doc = footprint_document(&tm, &res, vec![], r.pressure, &mats, loading, MESH_FILE);
             write_document(
                 &state_path,
                 &Document::new(
@@ -507,7 +514,8 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
         }
     };
     let contact = node_pressures(&solver);
-    let doc: Footprint = footprint_document(&tm, &res, contact, r.pressure, rubber, loading);
+    let doc: Footprint =
+        footprint_document(&tm, &res, contact, r.pressure, &mats, loading, MESH_FILE);
     write_document(
         &state_path,
         &Document::new(doc, prov.finish(RunOutcome::Completed)),

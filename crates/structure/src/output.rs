@@ -3,11 +3,11 @@
 //! the VTU of the deformed tire with stresses and contact pressure.
 
 use crate::footprint::StaticResult;
-use crate::model::{Face, Solid};
-use crate::newton::Solver;
-use crate::tire::TireModel;
 use roadgrip_fem::solid::tensor::von_mises;
 use roadgrip_fem::vtu::{CellType, DataArray, UnstructuredGrid};
+use roadgrip_mechanics::load_path::Solver;
+use roadgrip_mechanics::model::{Face, Solid};
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_plot::{Chart, FieldImage, PlotError, Series};
 use roadgrip_state::footprint::{Footprint, LoadPoint, NodePressure, PressureImage};
 use roadgrip_state::table::Table;
@@ -81,15 +81,17 @@ pub fn outer_surface(tm: &TireModel, u: &[f64]) -> TriSurface {
     }
 }
 
-/// The footprint document of the last load.
+/// The footprint document of the last load, computed on the mesh `mesh_file` (relative to
+/// the footprint's directory) with the materials `mats`.
 #[allow(clippy::too_many_arguments)]
 pub fn footprint_document(
     tm: &TireModel,
     res: &StaticResult,
     contact: Vec<NodePressure>,
     inflation_pa: f64,
-    rubber: (f64, f64),
+    mats: &TireMaterials,
     loading: (f64, f64),
+    mesh_file: &str,
 ) -> Footprint {
     let u = &res.u;
     let deformed = tm
@@ -112,8 +114,12 @@ pub fn footprint_document(
     Footprint {
         tire: tm.name.clone(),
         inflation_pa,
-        rubber_shear_modulus_pa: rubber.0,
-        rubber_bulk_modulus_pa: rubber.1,
+        rubber_shear_modulus_pa: mats.rubber.g,
+        rubber_bulk_modulus_pa: mats.rubber.k,
+        rebar_youngs_pa: mats.rebar_youngs_pa.clone(),
+        contact_penalty_pa_m: mats.penalty_pa_m,
+        contact_smoothing_m: mats.contact_smoothing_m,
+        mesh_file: Some(mesh_file.into()),
         loading_time_s: loading.0,
         temperature_c: loading.1,
         inflated_radius_m: res.inflated_radius_m,

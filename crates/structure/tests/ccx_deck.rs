@@ -11,12 +11,13 @@
 //! Skipped with a note when `ccx` is not on PATH (CI installs calculix-ccx).
 
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
+use roadgrip_mechanics::meshgen::{Grid, Side};
+use roadgrip_mechanics::model::{tributary_areas, Contact, FibreReference, Membrane, Model};
+use roadgrip_mechanics::road::Road;
 use roadgrip_structure::ccx_deck::{
     write_deck, DeckOptions, RoadDrive, RoadLoad, CONTACT_SET, ROAD_SET,
 };
 use roadgrip_structure::ccx_results::{have_ccx, run_ccx};
-use roadgrip_structure::meshgen::{Grid, Side};
-use roadgrip_structure::model::{tributary_areas, Contact, FibreReference, Membrane, Model};
 
 const L: f64 = 0.1;
 const H: f64 = 0.05;
@@ -63,14 +64,14 @@ fn closed_form(m: &NeoHooke, cord: f64, f: f64) -> (f64, f64, f64) {
 
 fn block(
     with_cords: Option<(FibreReference, f64)>,
-) -> (Model, Vec<roadgrip_structure::model::Face>) {
+) -> (Model, Vec<roadgrip_mechanics::model::Face>) {
     let g = Grid::block([2, 2, 2], [L, L, H]);
     let rubber = NeoHooke::from_g_nu(1.0e6, 0.45);
     let mut m = Model::new(
         g.nodes.clone(),
         g.hexes
             .iter()
-            .map(|h| roadgrip_structure::model::Solid::Hex(*h))
+            .map(|h| roadgrip_mechanics::model::Solid::Hex(*h))
             .collect(),
         rubber,
     );
@@ -106,7 +107,8 @@ fn block(
         areas,
         penalty_pa_m: PENALTY,
         smoothing_m: 0.0,
-        z0: -GAP,
+        road: Road::Plane { z0_m: -GAP },
+        friction: None,
     });
     (m, faces)
 }

@@ -12,13 +12,13 @@
 //! not on PATH.
 
 use roadgrip_fem::solid::{NeoHooke, Volumetric};
+use roadgrip_mechanics::newton::Options;
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_mechanics::toy::ToyTire;
 use roadgrip_structure::ccx_deck::{DeckOptions, HexElement};
 use roadgrip_structure::ccx_footprint::ccx_footprint;
 use roadgrip_structure::ccx_results::have_ccx;
 use roadgrip_structure::footprint::{run_static, StaticCase};
-use roadgrip_structure::newton::Options;
-use roadgrip_structure::tire::{TireMaterials, TireModel};
-use roadgrip_structure::toy::ToyTire;
 
 #[test]
 fn test_ccx_toy_tire_footprint_matches_roadgrip() {

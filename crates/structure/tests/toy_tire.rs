@@ -1,10 +1,10 @@
 //! The toy tire through inflation and a wheel load.
 
 use roadgrip_fem::solid::NeoHooke;
+use roadgrip_mechanics::newton::Options;
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_mechanics::toy::ToyTire;
 use roadgrip_structure::footprint::{run_static, StaticCase};
-use roadgrip_structure::newton::Options;
-use roadgrip_structure::tire::{TireMaterials, TireModel};
-use roadgrip_structure::toy::ToyTire;
 
 #[test]
 fn test_toy_tire_inflates_and_makes_a_footprint() {

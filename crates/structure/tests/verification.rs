@@ -3,9 +3,11 @@
 //! against the rule of mixtures, and Newton's quadratic convergence.
 
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
-use roadgrip_structure::meshgen::{graded, Grid, Side};
-use roadgrip_structure::model::{tributary_areas, Contact, FibreReference, Membrane, Model, Solid};
-use roadgrip_structure::newton::{Options, Road, SolveError, Solver, StepReport, Tangent, Target};
+use roadgrip_mechanics::load_path::{RoadControl, SolveError, Solver, StepReport, Target};
+use roadgrip_mechanics::meshgen::{graded, Grid, Side};
+use roadgrip_mechanics::model::{tributary_areas, Contact, FibreReference, Membrane, Model, Solid};
+use roadgrip_mechanics::newton::{Options, Tangent};
+use roadgrip_mechanics::road::Road;
 use std::f64::consts::FRAC_PI_2;
 
 /// Solver options converged far below the tolerances of the comparisons.
@@ -403,7 +405,8 @@ fn test_hertz_cylinder_on_rigid_plane_half_width_and_peak_pressure() {
         areas,
         penalty_pa_m: 1.0e4 * e / rr,
         smoothing_m: 0.0,
-        z0: -rr - 1e-4,
+        road: Road::Plane { z0_m: -rr - 1e-4 },
+        friction: None,
     });
     let mut s = Solver::new(&m, tight()).unwrap();
     s.step(
@@ -411,7 +414,7 @@ fn test_hertz_cylinder_on_rigid_plane_half_width_and_peak_pressure() {
         Target {
             pressure: 0.0,
             fixed_scale: 1.0,
-            road: Some(Road::Height(2e-4)),
+            road: Some(RoadControl::Height(2e-4)),
         },
     )
     .unwrap();
@@ -422,7 +425,7 @@ fn test_hertz_cylinder_on_rigid_plane_half_width_and_peak_pressure() {
         Target {
             pressure: 0.0,
             fixed_scale: 1.0,
-            road: Some(Road::Force(load)),
+            road: Some(RoadControl::Force(load)),
         },
     )
     .unwrap();

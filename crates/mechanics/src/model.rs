@@ -4,6 +4,8 @@
 //! Unknowns are the nodal displacements, 3 per node (`3 node + component`), followed by the
 //! road's reference node (3 dofs, only the vertical one free) when the model has a road.
 
+use crate::contact::{Friction, PenaltyLaw};
+use crate::road::Road;
 use roadgrip_fem::solid::{FibreLayer, NeoHooke, Volumetric};
 
 /// A rubber element: its nodes (Abaqus order) and material index.
@@ -68,7 +70,8 @@ impl Face {
     }
 }
 
-/// Penalty contact of nodes against a rigid plane z = z_road (normal +z, the road below).
+/// Penalty contact of nodes against the road ([`Road`], the road below), with Coulomb
+/// friction where [`Contact::friction`] is given ([`crate::contact`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Contact {
     /// Nodes that may touch the road.
@@ -78,27 +81,28 @@ pub struct Contact {
     /// Penalty stiffness per unit area, Pa/m: contact pressure = penalty x penetration.
     pub penalty_pa_m: f64,
     /// Half-width delta of the band around first touch where the penalty law is smoothed, m
-    /// (0: the plain law); see [`Contact::pressure`].
+    /// (0: the plain law); see [`PenaltyLaw::pressure`].
     pub smoothing_m: f64,
-    /// Initial height of the road plane, m.
-    pub z0: f64,
+    /// The road surface (its vertical position the road node's dof).
+    pub road: Road,
+    /// Coulomb friction with elastic stick; `None`: frictionless (the static footprint).
+    pub friction: Option<Friction>,
 }
 
 impl Contact {
-    /// Contact pressure (Pa) and its slope dp/dg (Pa/m) at penetration g (m): p = k g for
-    /// g >= delta, p = k (g + delta)^2 / (4 delta) for |g| < delta, 0 below -delta. The
-    /// smoothed law is C1, so a node at the edge of the patch does not switch the tangent on
-    /// and off from one Newton iteration to the next; for g >= delta it is the plain penalty.
+    /// The normal penalty law.
+    #[inline]
+    pub fn law(&self) -> PenaltyLaw {
+        PenaltyLaw {
+            penalty_pa_m: self.penalty_pa_m,
+            smoothing_m: self.smoothing_m,
+        }
+    }
+
+    /// Contact pressure (Pa) and its slope (Pa/m) at penetration g (m), [`PenaltyLaw::pressure`].
     #[inline]
     pub fn pressure(&self, g: f64) -> (f64, f64) {
-        let (k, d) = (self.penalty_pa_m, self.smoothing_m);
-        if g >= d {
-            (k * g, k)
-        } else if g > -d {
-            (k * (g + d) * (g + d) / (4.0 * d), k * (g + d) / (2.0 * d))
-        } else {
-            (0.0, 0.0)
-        }
+        self.law().pressure(g)
     }
 }
 
@@ -302,46 +306,5 @@ mod tests {
         outward(&h, Solid::Hex([0, 1, 2, 3, 4, 5, 6, 7]), 6);
         let w: Vec<[f64; 3]> = Wedge6::nodes().to_vec();
         outward(&w, Solid::Wedge([0, 1, 2, 3, 4, 5]), 5);
-    }
-}
-
-#[cfg(test)]
-mod contact_law_tests {
-    use super::Contact;
-
-    fn contact(smoothing_m: f64) -> Contact {
-        Contact {
-            nodes: vec![],
-            areas: vec![],
-            penalty_pa_m: 5.0e9,
-            smoothing_m,
-            z0: 0.0,
-        }
-    }
-
-    #[test]
-    fn test_smoothed_penalty_is_c1_and_plain_beyond_the_band() {
-        let (c, d) = (contact(1.0e-5), 1.0e-5);
-        let k = c.penalty_pa_m;
-        // plain penalty from +delta on, nothing below -delta
-        assert_eq!(c.pressure(3.0e-5), (k * 3.0e-5, k));
-        assert_eq!(c.pressure(-2.0e-5), (0.0, 0.0));
-        // value and slope continuous at both ends of the band: across 2e-12 m the value moves
-        // by the slope x 2e-12 (0.01 Pa), where a jump would be of order k delta = 5e4 Pa
-        for g in [d, -d] {
-            let (lo, hi) = (c.pressure(g - 1e-12), c.pressure(g + 1e-12));
-            assert!((lo.0 - hi.0).abs() <= 4e-12 * k, "{g}: {lo:?} {hi:?}");
-            assert!((lo.1 - hi.1).abs() <= 1e-6 * k, "{g}: {lo:?} {hi:?}");
-        }
-        // the slope is the derivative of the pressure inside the band (central difference)
-        for g in [-0.5e-5, 0.0, 0.7e-5] {
-            let h = 1e-9;
-            let fd = (c.pressure(g + h).0 - c.pressure(g - h).0) / (2.0 * h);
-            assert!((fd - c.pressure(g).1).abs() <= 1e-6 * k, "{g}");
-        }
-        // without smoothing: the plain law
-        let p = contact(0.0);
-        assert_eq!(p.pressure(-1.0e-9), (0.0, 0.0));
-        assert_eq!(p.pressure(2.0e-5), (k * 2.0e-5, k));
     }
 }

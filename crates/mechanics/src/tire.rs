@@ -4,6 +4,7 @@
 //! the rim is rigid and held at the axle) and the road contact candidates on the tread.
 
 use crate::model::{tributary_areas, Contact, Face, FibreReference, Membrane, Model, Solid};
+use crate::road::Road;
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
 use roadgrip_state::tire_mesh::{sets, Cell3d, TireMesh};
 use roadgrip_state::StateError;
@@ -266,7 +267,8 @@ impl TireModel {
             areas,
             penalty_pa_m: mats.penalty_pa_m,
             smoothing_m: mats.contact_smoothing_m,
-            z0: z_low - 0.03,
+            road: Road::Plane { z0_m: z_low - 0.03 },
+            friction: None,
         });
         model.dedup_fixed();
         Ok(TireModel {
@@ -300,7 +302,10 @@ mod tests {
         assert!(!m.pressure_faces.is_empty() && !m.membranes.is_empty() && !m.fixed.is_empty());
         let c = m.contact.as_ref().unwrap();
         // the road starts below every tread node
-        assert!(c.nodes.iter().all(|&n| m.nodes[n as usize][2] > c.z0));
+        assert!(c
+            .nodes
+            .iter()
+            .all(|&n| m.nodes[n as usize][2] > c.road.z0_m()));
         assert!(c.areas.iter().all(|&a| a > 0.0));
     }
 

@@ -2,7 +2,9 @@
 //! (rayon over chunks of elements, deterministic serial scatter) on a sparsity pattern built
 //! once from every element, membrane, pressure face and contact pair.
 
-use crate::model::{Face, Model, Solid};
+use crate::contact::{frictional_point, PointResponse};
+use crate::model::{Contact, Face, Model, Solid};
+use crate::newton::TangentKind;
 use rayon::prelude::*;
 use roadgrip_fem::shape::{Hex8, Quad4, Tri3, Wedge6};
 use roadgrip_fem::solid::{
@@ -18,18 +20,6 @@ pub struct LoadAt {
     pub pressure: f64,
     /// Upward force on the road's reference node (load control), N.
     pub road_force: f64,
-}
-
-/// Which tangent to assemble.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum TangentKind {
-    /// The consistent tangent, with the unsymmetric load stiffness of the pressure (LU).
-    Consistent,
-    /// Symmetric: the symmetric part of the pressure's load stiffness (Cholesky).
-    Symmetric,
-    /// Symmetric and positive: without the load stiffness and without the softening of cords
-    /// in compression.
-    Stabilised,
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -48,6 +38,21 @@ pub struct System<'m> {
     item_nodes: Vec<u32>,
     pub pattern: Arc<SparsityPattern>,
     positions: ElementPositions,
+    /// The frictional history, where the model's contact has friction.
+    pub friction: Option<FrictionHistory>,
+}
+
+/// The history of frictional contact at the last accepted state, per contact node.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FrictionHistory {
+    /// Node positions, m.
+    pub position_m: Vec<[f64; 3]>,
+    /// The road's displacement, m.
+    pub road_m: [f64; 3],
+    /// Tangential traction the tire puts on the road, Pa ([`crate::contact`]).
+    pub traction_pa: Vec<[f64; 3]>,
+    /// Energy dissipated by friction since the start, J.
+    pub dissipated_j: f64,
 }
 
 const CHUNK: usize = 4096;
@@ -84,6 +89,16 @@ impl<'m> System<'m> {
         let pattern = Arc::new(SparsityPattern::from_elements(n_nodes, 3, slices()));
         // every node couples to itself (a road node without contact nodes, free nodes)
         let positions = ElementPositions::new(&pattern, 3, slices());
+        let friction = model
+            .contact
+            .as_ref()
+            .filter(|c| c.friction.is_some())
+            .map(|c| FrictionHistory {
+                position_m: c.nodes.iter().map(|&n| model.nodes[n as usize]).collect(),
+                road_m: [0.0; 3],
+                traction_pa: vec![[0.0; 3]; c.nodes.len()],
+                dissipated_j: 0.0,
+            });
         System {
             model,
             items,
@@ -91,6 +106,7 @@ impl<'m> System<'m> {
             item_nodes,
             pattern,
             positions,
+            friction,
         }
     }
 
@@ -206,22 +222,88 @@ impl<'m> System<'m> {
                 let c = m.contact.as_ref().expect("contact items need a road");
                 let road = ids[0] as usize;
                 let (_, xa) = self.x(u, ids[1]);
-                let z_road = c.z0 + u[3 * road + 2];
-                let (p, dp) = c.pressure(z_road - xa[2]);
-                let (f, kk) = (p * c.areas[i], dp * c.areas[i]);
-                r.iter_mut().for_each(|v| *v = 0.0);
-                r[2] = f;
-                r[5] = -f;
+                let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
+                let resp = self.contact_point(c, i, &xa, &w);
+                let (a, n) = (c.areas[i], c.road.gap_and_normal(&xa, &w).normal);
+                // the road's force on the node F = A (p n - t); the node's residual is -F, the
+                // road's +F
+                for d in 0..3 {
+                    let f = a * (resp.pressure_pa * n[d] - resp.traction_pa[d]);
+                    r[d] = f;
+                    r[3 + d] = -f;
+                }
                 if let Some(k) = k {
-                    k.iter_mut().for_each(|v| *v = 0.0);
-                    k[2 * 6 + 2] = kk;
-                    k[2 * 6 + 5] = -kk;
-                    k[5 * 6 + 2] = -kk;
-                    k[5 * 6 + 5] = kk;
+                    // D = dF/dx (A folded in); F depends on x - w, so dF/dw = -D
+                    let mut dd = [[0.0; 3]; 3];
+                    for (d, row) in dd.iter_mut().enumerate() {
+                        for (j, v) in row.iter_mut().enumerate() {
+                            *v = a * (n[d] * resp.dp_dx[j] - resp.dt_dx[d][j]);
+                        }
+                    }
+                    if resp.sliding && tangent != TangentKind::Consistent {
+                        for d in 0..3 {
+                            for j in d + 1..3 {
+                                let s = 0.5 * (dd[d][j] + dd[j][d]);
+                                dd[d][j] = s;
+                                dd[j][d] = s;
+                            }
+                        }
+                    }
+                    for d in 0..3 {
+                        for j in 0..3 {
+                            let v = dd[d][j];
+                            k[d * 6 + j] = -v;
+                            k[d * 6 + 3 + j] = v;
+                            k[(3 + d) * 6 + j] = v;
+                            k[(3 + d) * 6 + 3 + j] = -v;
+                        }
+                    }
                 }
                 Ok(())
             }
         }
+    }
+
+    /// The frictional contact point `i` of `c` at node position `xa` and road displacement
+    /// `w` (m), against the history of the last accepted state ([`crate::contact`]).
+    #[inline]
+    fn contact_point(&self, c: &Contact, i: usize, xa: &[f64; 3], w: &[f64; 3]) -> PointResponse {
+        let q = c.road.gap_and_normal(xa, w);
+        match (&c.friction, &self.friction) {
+            (Some(f), Some(h)) => {
+                let (x0, w0) = (h.position_m[i], h.road_m);
+                let dx = std::array::from_fn(|d| (xa[d] - x0[d]) - (w[d] - w0[d]));
+                frictional_point(&q, &dx, &h.traction_pa[i], &c.law(), Some(f))
+            }
+            _ => frictional_point(&q, &[0.0; 3], &[0.0; 3], &c.law(), None),
+        }
+    }
+
+    /// Accept `u` as the end of a step: the frictional history moves to it. Returns the
+    /// energy friction dissipated over the step, J (0 without friction).
+    pub fn commit(&mut self, u: &[f64]) -> f64 {
+        let (Some(c), Some(road)) = (&self.model.contact, self.model.road_node()) else {
+            return 0.0;
+        };
+        if self.friction.is_none() {
+            return 0.0;
+        }
+        let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
+        let (mut traction, mut position) = (Vec::new(), Vec::new());
+        let mut dissipated = 0.0;
+        for (i, &n) in c.nodes.iter().enumerate() {
+            let (_, xa) = self.x(u, n);
+            let resp = self.contact_point(c, i, &xa, &w);
+            dissipated += c.areas[i] * resp.dissipation_j_m2;
+            traction.push(resp.traction_pa);
+            position.push(xa);
+        }
+        let h = self.friction.as_mut().expect("checked above");
+        h.traction_pa = traction;
+        h.position_m = position;
+        h.road_m = w;
+        h.dissipated_j += dissipated;
+        dissipated
     }
 
     /// Assemble R (length `n_dofs`) and, if given, the tangent. Returns the force scale
@@ -332,17 +414,31 @@ impl<'m> System<'m> {
 
     /// Contact pressure (Pa) and force (N) at each contact node at displacement `u`.
     pub fn contact_state(&self, u: &[f64]) -> Vec<(f64, f64)> {
+        self.contact_points(u)
+            .iter()
+            .zip(
+                self.model
+                    .contact
+                    .as_ref()
+                    .map_or(&[][..], |c| &c.areas[..]),
+            )
+            .map(|(r, &a)| (r.pressure_pa, r.pressure_pa * a))
+            .collect()
+    }
+
+    /// The contact response (pressure, tangential traction, stick or slip) at each contact
+    /// node at displacement `u`, against the history of the last accepted state.
+    pub fn contact_points(&self, u: &[f64]) -> Vec<PointResponse> {
         let (Some(c), Some(road)) = (&self.model.contact, self.model.road_node()) else {
             return vec![];
         };
-        let z_road = c.z0 + u[3 * road + 2];
+        let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
         c.nodes
             .iter()
-            .zip(&c.areas)
-            .map(|(&n, &a)| {
+            .enumerate()
+            .map(|(i, &n)| {
                 let (_, x) = self.x(u, n);
-                let (p, _) = c.pressure(z_road - x[2]);
-                (p, p * a)
+                self.contact_point(c, i, &x, &w)
             })
             .collect()
     }

@@ -1,0 +1,21 @@
+//! roadgrip-mechanics: the tire's solid mechanics core, shared by the static footprint, the
+//! steady and transient rolling and the hydro coupling (thesis chapter 3.3, 4.2.1).
+//!
+//! Total-Lagrangian finite strain: a [`model::Model`] of rubber elements, rebar membranes,
+//! follower pressure and penalty contact with a road ([`road`]: plane or height field) with
+//! Coulomb friction ([`contact`]), assembled in parallel ([`assembly`]) and
+//! solved by Newton-Raphson with line search, generic over the problem ([`newton`]), the static
+//! load path with its cut-back one user of it ([`load_path`]); the tire as
+//! such a model ([`tire`]); the contact patch as a print would show it ([`patch`]).
+
+pub mod assembly;
+pub mod contact;
+pub mod contact_edge;
+pub mod load_path;
+pub mod meshgen;
+pub mod model;
+pub mod newton;
+pub mod patch;
+pub mod road;
+pub mod tire;
+pub mod toy;
