@@ -1,10 +1,11 @@
 //! `roadgrip`: the umbrella command. Each stage is a subcommand with the same arguments as its
 //! own binary; `roadgrip run [SCENARIO.ron]` chains every stage that exists on a scenario (the
-//! embedded default when none is given) into a fresh run directory.
-
-mod chain;
+//! embedded default when none is given) into a fresh run directory; `roadgrip sweep STUDY.ron`
+//! runs a parameter study on this machine or as a Slurm job array (crate roadgrip-chain).
 
 use clap::{Parser, Subcommand};
+use roadgrip_chain::study::{self, file::SlurmResources, Backend, SweepOptions};
+use roadgrip_chain::ChainError;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -40,6 +41,17 @@ enum Command {
         #[arg(long, value_name = "STAGE")]
         skip: Vec<String>,
     },
+    /// A parameter study: the cases of STUDY.ron on this machine or as one Slurm job array,
+    /// shared upstream work computed once, results.csv, regressions.csv, plots, report.md.
+    Sweep(SweepArgs),
+    /// One case of a planned study (what each Slurm array task runs).
+    #[command(hide = true)]
+    SweepCase {
+        /// The study directory (holding plan.ron).
+        dir: PathBuf,
+        /// The case's index in the plan.
+        index: usize,
+    },
     /// Stage 1: rheometer isotherms -> WLF shift -> Prony series (same as `prony-fit`).
     PronyFit(Box<roadgrip_prony::cli::Args>),
     /// Pavement surface from a mix, a height map, a laser profile or a CT stack.
@@ -48,6 +60,75 @@ enum Command {
     TireHeat(Box<roadgrip_thermal::Args>),
     /// Stage 6: empirical hydroplaning speeds and the VOF water-film solver.
     Hydroplane(roadgrip_hydro::cli::Args),
+}
+
+#[derive(clap::Args)]
+struct SweepArgs {
+    /// The study file (RON; see docs/studies.md and data/studies/).
+    study: PathBuf,
+    /// Run the cases on this machine (the default).
+    #[arg(long, conflicts_with = "slurm")]
+    local: bool,
+    /// Submit the cases as one Slurm job array and follow it.
+    #[arg(long)]
+    slurm: bool,
+    /// Cases run at once by --local (default: the number of cores).
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..))]
+    jobs: Option<u32>,
+    /// List the cases and the upstream work; run nothing.
+    #[arg(long)]
+    dry_run: bool,
+    /// The study directory (created if missing; rerunning resumes).
+    #[arg(long)]
+    out: PathBuf,
+    /// Slurm partition of the array (overrides the study's `slurm.partition`).
+    #[arg(long, requires = "slurm")]
+    partition: Option<String>,
+    /// Slurm time limit per task, e.g. 00:10:00.
+    #[arg(long, requires = "slurm")]
+    time: Option<String>,
+    /// Slurm CPUs per task.
+    #[arg(long, requires = "slurm")]
+    cpus_per_task: Option<u32>,
+    /// Slurm memory per task, e.g. 2G.
+    #[arg(long, requires = "slurm")]
+    mem: Option<String>,
+    /// No progress display.
+    #[arg(long)]
+    quiet: bool,
+}
+
+fn sweep(a: SweepArgs) -> Result<(), ChainError> {
+    let backend = if a.slurm {
+        Backend::Slurm(SlurmResources {
+            partition: a.partition,
+            time: a.time,
+            cpus_per_task: a.cpus_per_task,
+            mem: a.mem,
+        })
+    } else {
+        Backend::Local {
+            jobs: a
+                .jobs
+                .map_or_else(rayon::current_num_threads, |n| n as usize),
+        }
+    };
+    let outcome = study::sweep(&SweepOptions {
+        study: a.study,
+        out: a.out.clone(),
+        backend,
+        dry_run: a.dry_run,
+        quiet: a.quiet,
+    })?;
+    if outcome.failed > 0 {
+        return Err(ChainError::Backend(format!(
+            "{} of {} cases did not complete (see {})",
+            outcome.failed,
+            outcome.cases,
+            a.out.join("report.md").display()
+        )));
+    }
+    Ok(())
 }
 
 fn main() -> ExitCode {
@@ -59,42 +140,49 @@ fn main() -> ExitCode {
             out,
             quiet,
             skip,
-        } => chain::run(scenario.as_deref(), out, quiet, &skip),
+        } => roadgrip_chain::run::run(scenario.as_deref(), out, quiet, &skip),
+        Command::Sweep(args) => sweep(args),
+        Command::SweepCase { dir, index } => {
+            study::run_task(&dir, index).and_then(|r| match r.outcome {
+                roadgrip_state::RunOutcome::Completed => Ok(()),
+                other => Err(ChainError::Backend(format!("case {}: {other:?}", r.id))),
+            })
+        }
         Command::TireMesh(args) => roadgrip_tiremesh::cli::run(&args)
             .map(|s| print!("{}", s.to_screen()))
-            .map_err(|e| chain::ChainError::Stage {
+            .map_err(|e| ChainError::Stage {
                 stage: "tire-mesh".into(),
                 message: e.to_string(),
             }),
         Command::TireStatic(args) => {
-            roadgrip_structure::cli::run_with(&args, Some(&tire_static::TireMesher))
+            roadgrip_structure::cli::run_with(&args, Some(&roadgrip_chain::TireMesher))
                 .map(|s| print!("{}", s.to_screen()))
-                .map_err(|e| chain::ChainError::Stage {
+                .map_err(|e| ChainError::Stage {
                     stage: "tire-static".into(),
                     message: e.to_string(),
                 })
         }
         Command::PronyFit(args) => roadgrip_prony::cli::run_and_print(&args)
             .map(|_| ())
-            .map_err(|e| chain::ChainError::Stage {
+            .map_err(|e| ChainError::Stage {
                 stage: "prony-fit".into(),
                 message: e.to_string(),
             }),
         Command::PaveSurface(args) => roadgrip_pavement::cli::run(&args)
             .map(|s| print!("{}", s.to_screen()))
-            .map_err(|e| chain::ChainError::Stage {
+            .map_err(|e| ChainError::Stage {
                 stage: "pave-surface".into(),
                 message: e.to_string(),
             }),
         Command::TireHeat(args) => roadgrip_thermal::run(&args)
             .map(|s| print!("{}", s.to_screen()))
-            .map_err(|e| chain::ChainError::Stage {
+            .map_err(|e| ChainError::Stage {
                 stage: "tire-heat".into(),
                 message: e.to_string(),
             }),
         Command::Hydroplane(args) => roadgrip_hydro::cli::run(&args)
             .map(|s| print!("{}", s.to_screen()))
-            .map_err(|e| chain::ChainError::Stage {
+            .map_err(|e| ChainError::Stage {
                 stage: "hydroplane".into(),
                 message: e.to_string(),
             }),

@@ -1,0 +1,385 @@
+//! The stages of the chain, in order, each with what it reads from the scenario (its cache key),
+//! which upstream stages it reads from, the quantities its `summary.csv` holds and the call that
+//! runs it. `roadgrip run` and `roadgrip sweep` both go through this table, so a stage is called
+//! one way in both.
+
+use crate::layout::{Upstream, MATERIAL, TIRE_MESH};
+use crate::mesher::TireMesher;
+use roadgrip_state::provenance::ProvenanceBuilder;
+use roadgrip_state::scenario::Scenario;
+use roadgrip_state::summary::Summary;
+use roadgrip_state::tire_mesh::TireMesh;
+use roadgrip_state::{read_document, InputFile};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// What a stage hands back: its headline results, or why it failed.
+pub type StageResult = Result<Summary, String>;
+
+/// Everything a stage call needs: the scenario, its own output directory, where its upstream
+/// stages wrote, and whether to draw its plots (a study's cases skip them).
+pub struct StageCall<'a> {
+    pub scenario: &'a Scenario,
+    pub dir: PathBuf,
+    pub upstream: &'a Upstream,
+    pub plots: bool,
+}
+
+/// One stage of the chain.
+pub struct Stage {
+    pub name: &'static str,
+    /// Upstream stages whose files this stage reads (when they ran).
+    pub needs: &'static [&'static str],
+    /// The scenario inputs this stage reads, as (name, value) pairs: with the keys of its
+    /// upstream stages they make its cache key. Files are named by their SHA-256.
+    pub inputs: fn(&Scenario) -> Result<Vec<(&'static str, String)>, String>,
+    /// The quantities of its `summary.csv` a study may collect (`avg_*`: one per region).
+    pub writes: &'static [&'static str],
+    /// The rows shown on screen by `roadgrip run`.
+    pub headline: &'static [&'static str],
+    pub run: fn(&StageCall) -> StageResult,
+}
+
+impl Stage {
+    /// Does this stage's summary hold `quantity` (a `prefix_*` entry matches any suffix)?
+    pub fn writes(&self, quantity: &str) -> bool {
+        self.writes.iter().any(|w| match w.strip_suffix('*') {
+            Some(prefix) => quantity.starts_with(prefix) && quantity.len() > prefix.len(),
+            None => *w == quantity,
+        })
+    }
+}
+
+/// The stages of the chain, in order. A stage joins here when its crate exists.
+pub const STAGES: &[Stage] = &[
+    Stage {
+        name: "prony-fit",
+        needs: &[],
+        inputs: prony_inputs,
+        writes: &[
+            "n_terms",
+            "g_inf",
+            "wlf_c1",
+            "wlf_c2",
+            "t_ref",
+            "rms_log10_storage",
+            "rms_log10_loss",
+            "rms_log10_complex",
+            "rms_log10_storage_wlf",
+            "rms_log10_loss_wlf",
+        ],
+        headline: &[
+            "n_terms",
+            "g_inf",
+            "wlf_c1",
+            "wlf_c2",
+            "rms_log10_storage_wlf",
+            "rms_log10_loss_wlf",
+        ],
+        run: prony_fit,
+    },
+    Stage {
+        name: "tire-mesh",
+        needs: &[],
+        inputs: tire_inputs,
+        writes: &[
+            "tire",
+            "nodes_2d",
+            "elements_2d",
+            "nodes_3d",
+            "elements_3d",
+            "volume_rubber",
+            "section_area",
+            "mass_rubber",
+        ],
+        headline: &[
+            "tire",
+            "elements_2d",
+            "elements_3d",
+            "volume_rubber",
+            "mass_rubber",
+        ],
+        run: tire_mesh,
+    },
+    Stage {
+        name: "pave-surface",
+        needs: &[],
+        inputs: |s| Ok(vec![("mix", s.mix.clone()), ("seed", s.seed.to_string())]),
+        writes: &[
+            "mpd",
+            "etd",
+            "rms_height",
+            "porosity",
+            "connected_porosity",
+            "particles",
+        ],
+        headline: &["mpd", "etd", "rms_height", "porosity", "connected_porosity"],
+        run: pave_surface,
+    },
+    Stage {
+        name: "tire-heat",
+        needs: &["prony-fit", "tire-mesh"],
+        inputs: |s| {
+            let op = &s.operating;
+            Ok(vec![
+                ("load_n", op.load_n.to_string()),
+                ("speed_m_s", op.speed_m_s.to_string()),
+                ("ambient_c", op.ambient_c.to_string()),
+                ("pavement_c", op.pavement_c.to_string()),
+                ("contained_air_c", op.contained_air().to_string()),
+            ])
+        },
+        writes: &[
+            "peak_temperature",
+            "avg_*",
+            "heat_generated",
+            "boundary_out",
+            "relative_imbalance",
+            "contact_fraction",
+            "h_tread_air",
+            "prescribed_rolling_loss",
+        ],
+        headline: &[
+            "source",
+            "peak_temperature",
+            "avg_TREAD",
+            "avg_SHOULDER",
+            "avg_BELT_EDGE",
+            "avg_SIDEWALL",
+            "heat_generated",
+        ],
+        run: tire_heat,
+    },
+    Stage {
+        name: "tire-static",
+        needs: &["prony-fit"],
+        inputs: |s| {
+            let mut v = tire_inputs(s)?;
+            v.push(("inflation_pa", s.operating.inflation_pa.to_string()));
+            v.push(("load_n", s.operating.load_n.to_string()));
+            Ok(v)
+        },
+        writes: &[
+            "footprint_length",
+            "footprint_width",
+            "contact_area",
+            "deflection",
+        ],
+        headline: &[
+            "footprint_length",
+            "footprint_width",
+            "contact_area",
+            "deflection",
+            "wall_time",
+        ],
+        run: tire_static,
+    },
+    Stage {
+        name: "hydroplane",
+        needs: &[],
+        inputs: |s| Ok(vec![("inflation_pa", s.operating.inflation_pa.to_string())]),
+        writes: &[
+            "inflation_pressure",
+            "nasa_rolling_speed",
+            "nasa_locked_speed",
+        ],
+        headline: &["nasa_rolling_speed", "nasa_locked_speed"],
+        run: hydroplane,
+    },
+];
+
+/// Stages of the design that are not built yet; a run names them instead of pretending.
+pub const NOT_BUILT: &[&str] = &["tire-roll", "dissipate"];
+
+/// The stage called `name`.
+pub fn stage(name: &str) -> Option<&'static Stage> {
+    STAGES.iter().find(|s| s.name == name)
+}
+
+/// The names of all stages, for messages.
+pub fn stage_names() -> String {
+    STAGES.iter().map(|s| s.name).collect::<Vec<_>>().join(", ")
+}
+
+/// A scenario file named by its content: `sha256:<hex>`.
+fn file_key(path: &Path) -> Result<String, String> {
+    InputFile::hash(path)
+        .map(|f| format!("sha256:{}", f.sha256))
+        .map_err(|e| e.to_string())
+}
+
+fn prony_inputs(s: &Scenario) -> Result<Vec<(&'static str, String)>, String> {
+    let rheology = match &s.rheology {
+        Some(p) => file_key(p)?,
+        None => "embedded".into(),
+    };
+    Ok(vec![
+        ("rheology", rheology),
+        ("modulus", s.modulus.clone()),
+        ("t_ref_c", s.t_ref_c.to_string()),
+    ])
+}
+
+fn tire_inputs(s: &Scenario) -> Result<Vec<(&'static str, String)>, String> {
+    let tire = if s.tire.ends_with(".ron") {
+        file_key(Path::new(&s.tire))?
+    } else {
+        s.tire.clone()
+    };
+    Ok(vec![("tire", tire)])
+}
+
+/// The scenario's tire as (specification file, preset name): a `.ron` path or a preset.
+fn tire_source(tire: &str) -> (Option<PathBuf>, Option<String>) {
+    if tire.ends_with(".ron") {
+        (Some(PathBuf::from(tire)), None)
+    } else {
+        (None, Some(tire.to_string()))
+    }
+}
+
+/// Stage 1: the scenario's rheometer data (or the embedded synthetic DSR set) -> material.ron.
+fn prony_fit(call: &StageCall) -> StageResult {
+    let s = call.scenario;
+    roadgrip_prony::stage::run_scenario(s.rheology.as_deref(), &s.modulus, s.t_ref_c, &call.dir)
+        .map_err(|e| e.to_string())
+}
+
+/// Stage 2a on the scenario's tire: a preset name or a specification file.
+fn tire_mesh(call: &StageCall) -> StageResult {
+    let (spec, preset) = tire_source(&call.scenario.tire);
+    let args = roadgrip_tiremesh::cli::Args {
+        command: None,
+        spec,
+        preset,
+        groove_depth: None,
+        segments: None,
+        contact_arc: None,
+        material: None,
+        inflation: None,
+        out: Some(call.dir.clone()),
+    };
+    roadgrip_tiremesh::cli::run(&args).map_err(|e| e.to_string())
+}
+
+/// Stage 2b: the scenario's mix on a 100 x 80 mm patch at 0.25 mm (about 0.3 s).
+fn pave_surface(call: &StageCall) -> StageResult {
+    use clap::Parser;
+    let seed = call.scenario.seed.to_string();
+    let out = call.dir.display().to_string();
+    let args = roadgrip_pavement::cli::Args::try_parse_from([
+        "pave-surface",
+        "--mix",
+        &call.scenario.mix,
+        "--seed",
+        &seed,
+        "--size",
+        "100x80mm",
+        "--dx",
+        "0.25mm",
+        "--out",
+        &out,
+    ])
+    .map_err(|e| e.to_string())?;
+    roadgrip_pavement::cli::run(&args).map_err(|e| e.to_string())
+}
+
+/// Stage 5 on the tire-mesh (and prony-fit) outputs, with the prescribed region sources of a
+/// rolling loss P = C_rr * F_z * V until the dissipation stage exists.
+fn tire_heat(call: &StageCall) -> StageResult {
+    let op = &call.scenario.operating;
+    let mesh_path = call.upstream.file("tire-mesh", TIRE_MESH).ok_or_else(|| {
+        "tire-heat needs the cross-section mesh written by the tire-mesh stage, which has not run"
+            .to_string()
+    })?;
+    let power =
+        roadgrip_thermal::sources::ROLLING_RESISTANCE_COEFFICIENT * op.load_n * op.speed_m_s;
+    let c = |t: f64| format!("{t}C");
+    let args = roadgrip_thermal::Args {
+        region_source: Some(region_sources(&mesh_path, power)?),
+        mesh: mesh_path,
+        material: call.upstream.file("prony-fit", MATERIAL),
+        ambient: Some(c(op.ambient_c)),
+        pavement: Some(c(op.pavement_c)),
+        air: Some(c(op.contained_air())),
+        speed: Some(format!("{}m/s", op.speed_m_s)),
+        no_plots: !call.plots,
+        out: call.dir.clone(),
+        ..Default::default()
+    };
+    let mut s = roadgrip_thermal::run(&args).map_err(|e| e.to_string())?;
+    s.num("prescribed_rolling_loss", power, "W");
+    Ok(s)
+}
+
+/// The `--region-source` list of a rolling loss `power_w` on the mesh in `mesh_path`
+/// (REGION=W/m^3,...). The mesh file holds the 3D revolve too and takes longer to read than
+/// the steady solve takes, so the lists are kept for the life of the process, keyed by the
+/// file (path, length, modification time) and the power: a study's cases at one load and
+/// speed read it once here.
+fn region_sources(mesh_path: &Path, power_w: f64) -> Result<String, String> {
+    type Key = (PathBuf, u64, std::time::SystemTime, u64);
+    static KNOWN: Mutex<BTreeMap<Key, String>> = Mutex::new(BTreeMap::new());
+    let meta = std::fs::metadata(mesh_path).map_err(|e| format!("{}: {e}", mesh_path.display()))?;
+    let key: Key = (
+        mesh_path.to_path_buf(),
+        meta.len(),
+        meta.modified().map_err(|e| e.to_string())?,
+        power_w.to_bits(),
+    );
+    if let Some(list) = KNOWN.lock().expect("no panic while holding it").get(&key) {
+        return Ok(list.clone());
+    }
+    let mesh = read_document::<TireMesh>(mesh_path)
+        .map_err(|e| e.to_string())?
+        .payload;
+    let volumes = roadgrip_thermal::model::cell_volumes(&mesh).map_err(|e| e.to_string())?;
+    let list = roadgrip_thermal::sources::rolling_loss_rates(&mesh, &volumes, power_w)
+        .iter()
+        .map(|(r, q)| format!("{r}={q}"))
+        .collect::<Vec<_>>()
+        .join(",");
+    KNOWN
+        .lock()
+        .expect("no panic while holding it")
+        .insert(key, list.clone());
+    Ok(list)
+}
+
+/// Stage 3 (static) on the scenario's tire, meshed at the spec's static-footprint density (its
+/// `static_mesh`; the tire-mesh stage's finer section is for the thermal and rolling stages),
+/// with prony-fit's material when that stage ran, inflated to the scenario's pressure and
+/// loaded to half and then the full wheel load.
+fn tire_static(call: &StageCall) -> StageResult {
+    let op = &call.scenario.operating;
+    let (spec, preset) = tire_source(&call.scenario.tire);
+    let mut case = roadgrip_structure::cli::CaseArgs::for_tire(spec, preset, call.dir.clone());
+    case.pressure = format!("{}Pa", op.inflation_pa);
+    case.material = call.upstream.file("prony-fit", MATERIAL);
+    let args = roadgrip_structure::cli::Args {
+        command: None,
+        run: roadgrip_structure::cli::RunArgs {
+            case,
+            loads: format!("{},{}N", 0.5 * op.load_n, op.load_n),
+        },
+    };
+    roadgrip_structure::cli::run_with(&args, Some(&TireMesher)).map_err(|e| e.to_string())
+}
+
+/// Stage 6: the empirical hydroplaning speeds at the scenario's inflation pressure (the
+/// water-film solver needs the structure stage's footprint, not in the chain yet).
+fn hydroplane(call: &StageCall) -> StageResult {
+    let mut prov = ProvenanceBuilder::new("roadgrip: hydroplane", env!("CARGO_PKG_VERSION"));
+    prov.parameter("inflation_pa", call.scenario.operating.inflation_pa);
+    let inputs = roadgrip_hydro::empirical::Inputs {
+        pressure_pa: call.scenario.operating.inflation_pa,
+        water_depth_m: None,
+        mtd_m: None,
+        tread_depth_m: None,
+        footprint_aspect: None,
+        spin_down_pct: 10.0,
+        wambold_k: None,
+    };
+    roadgrip_hydro::cli::empirical_to_dir(&inputs, &call.dir, &prov).map_err(|e| e.to_string())
+}
