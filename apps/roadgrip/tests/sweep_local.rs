@@ -3,13 +3,15 @@
 mod common;
 use common::*;
 
-/// The quick study (thermal stage, 3 ambient x 2 pavement temperatures): the tables, the
-/// shared upstream work computed once, and a physical check of the fitted regression. The
-/// steady conduction-convection problem with fixed sources is linear in the boundary
-/// temperatures (radiation nearly so over this range), and the contained air and rim follow
-/// the ambient: raising every boundary temperature by dT raises the tread by dT, so the
-/// coefficients of ambient and pavement temperature sum to 1 (within 3 %, the radiative
-/// nonlinearity and temperature-dependent properties).
+/// The quick study (thermal stage, 2 ambient x 2 pavement x 2 contained-air temperatures):
+/// the tables, the shared upstream work computed once, and a physical check of the fitted
+/// regression. The steady conduction-convection problem with fixed sources is linear in the
+/// boundary temperatures (ambient: convection and radiation of tread and sidewall; pavement:
+/// tread contact; contained air: cavity and rim), radiation nearly so over 30 K: raising every
+/// boundary temperature by dT raises the tread by dT, so the three coefficients sum to 1,
+/// within 1 %: the radiative film 4 eps sigma T^3 (6-8 W/(m^2 K) beside 78 W/(m^2 K) of
+/// convection at 70 km/h) grows by a quarter over the range, which moves the tread's rise
+/// above its sinks by well under 1 % of dT.
 #[test]
 fn test_quick_study_local_tables_shared_upstream_and_superposition_of_temperatures() {
     let out = scratch("local");
@@ -22,22 +24,22 @@ fn test_quick_study_local_tables_shared_upstream_and_superposition_of_temperatur
         .unwrap();
     check(&r, "roadgrip sweep quick.ron --local");
     let s = summary(&out);
-    assert_eq!(s["cases"], "6");
-    assert_eq!(s["completed"], "6");
+    assert_eq!(s["cases"], "8");
+    assert_eq!(s["completed"], "8");
     assert_eq!(s["failed"], "0");
     assert_eq!(
         s["upstream_computed"], "2",
         "prony-fit and tire-mesh once: {s:?}"
     );
     assert_eq!(
-        s["upstream_reused"], "12",
-        "2 shared stages x 6 cases: {s:?}"
+        s["upstream_reused"], "16",
+        "2 shared stages x 8 cases: {s:?}"
     );
     let rows = csv(&out.join("results.csv"));
-    assert_eq!(rows.len(), 7);
+    assert_eq!(rows.len(), 9);
     assert_eq!(
-        rows[0][..3],
-        ["case", "ambient_c", "pavement_c"].map(String::from)
+        rows[0][..4],
+        ["case", "ambient_c", "pavement_c", "contained_air_c"].map(String::from)
     );
     assert!(rows[1..]
         .iter()
@@ -52,7 +54,7 @@ fn test_quick_study_local_tables_shared_upstream_and_superposition_of_temperatur
                 .starts_with("case-")
         })
         .count();
-    assert_eq!(cases, 6);
+    assert_eq!(cases, 8);
     let reg = csv(&out.join("regressions.csv"));
     assert_eq!(
         reg[0],
@@ -71,12 +73,13 @@ fn test_quick_study_local_tables_shared_upstream_and_superposition_of_temperatur
             .parse()
             .unwrap()
     };
-    let sum = coef("ambient_c") + coef("pavement_c");
+    let terms = ["ambient_c", "pavement_c", "contained_air_c"];
+    let sum: f64 = terms.iter().map(|t| coef(t)).sum();
     assert!(
-        (sum - 1.0).abs() < 0.03,
-        "ambient + pavement coefficients {sum}"
+        (sum - 1.0).abs() < 0.01,
+        "ambient + pavement + contained-air coefficients {sum}"
     );
-    assert!(coef("ambient_c") > 0.0 && coef("pavement_c") > 0.0);
+    assert!(terms.iter().all(|t| coef(t) > 0.0));
     let adj: f64 = reg[1][5].parse().unwrap();
     assert!(adj > 0.99, "adjusted R^2 {adj}");
     assert!(out.join("report.md").exists());
@@ -96,7 +99,7 @@ fn test_quick_study_local_tables_shared_upstream_and_superposition_of_temperatur
     let s = summary(&out);
     assert_eq!(
         (s["cases_run"].as_str(), s["cases_resumed"].as_str()),
-        ("0", "6")
+        ("0", "8")
     );
     assert_eq!(results_without_times(&out), before);
     std::fs::remove_dir_all(out).unwrap();
@@ -130,7 +133,7 @@ fn a_bad_study_file_is_refused_before_any_case_runs() {
     let text = std::fs::read_to_string(quick_study())
         .unwrap()
         .replace("../scenarios/default.ron", &default.display().to_string())
-        .replace("List([10.0, 25.0, 40.0])", "List([10.0, 25.0, -400.0])");
+        .replace("List([10.0, 40.0])", "List([10.0, -400.0])");
     std::fs::write(&study, text).unwrap();
     let out = dir.join("out");
     let r = roadgrip()

@@ -43,10 +43,10 @@ fn test_quick_study_as_a_slurm_job_array_gives_the_local_results_table() {
         .unwrap();
     check(&r, "roadgrip sweep quick.ron --slurm");
     let script = std::fs::read_to_string(on_slurm.join("slurm/array.sbatch")).unwrap();
-    assert!(script.contains("#SBATCH --array=0-5"), "{script}");
+    assert!(script.contains("#SBATCH --array=0-7"), "{script}");
     assert!(script.contains("#SBATCH --time=00:05:00") && script.contains("--cpus-per-task=1"));
     let s = summary(&on_slurm);
-    assert_eq!((s["completed"].as_str(), s["failed"].as_str()), ("6", "0"));
+    assert_eq!((s["completed"].as_str(), s["failed"].as_str()), ("8", "0"));
     assert_eq!(
         s["upstream_computed"], "2",
         "shared work once across the array: {s:?}"

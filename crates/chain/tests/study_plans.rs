@@ -36,7 +36,7 @@ fn refused(text: &str, field: &str) {
 #[test]
 fn the_shipped_studies_plan() {
     for (name, cases) in [
-        ("quick.ron", 6),
+        ("quick.ron", 8),
         ("thermal-pt-at.ron", 100),
         ("footprint-temperatures.ron", 20),
     ] {

@@ -6,6 +6,7 @@ use super::collect::{outcome_word, GroupFit};
 use super::file::Level;
 use super::plan::Plan;
 use super::record::CaseRecord;
+use rayon::prelude::*;
 use roadgrip_plot::{Chart, Mark, Series};
 use std::fmt::Write;
 use std::path::Path;
@@ -13,13 +14,13 @@ use std::path::Path;
 /// Most series in one figure; beyond, the points share one series.
 const MAX_SERIES: usize = 8;
 
-/// Draw `plots/<quantity>-vs-<parameter>.png/.svg`; returns the stems written.
+/// Draw `plots/<quantity>-vs-<parameter>.png/.svg` (the figures in parallel); returns the
+/// stems written.
 pub fn plots(
     dir: &Path,
     plan: &Plan,
     records: &[Option<CaseRecord>],
 ) -> Result<Vec<String>, roadgrip_plot::PlotError> {
-    let mut written = Vec::new();
     let numeric = |p: &str| {
         plan.cases.iter().all(|c| {
             c.parameters
@@ -27,68 +28,86 @@ pub fn plots(
                 .any(|(k, l)| k == p && matches!(l, Level::Number(_)))
         })
     };
-    for q in &plan.collect {
-        let unit = records
-            .iter()
-            .flatten()
-            .find_map(|r| r.value(&q.quantity))
-            .map(|c| c.unit.clone());
-        let Some(unit) = unit else { continue };
-        for x in plan.parameters.iter().filter(|p| numeric(p)) {
-            let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-            for (case, rec) in plan.cases.iter().zip(records) {
-                let Some(y) = rec
-                    .as_ref()
-                    .filter(|r| r.completed())
-                    .and_then(|r| r.value(&q.quantity))
-                    .and_then(|c| c.value.parse::<f64>().ok())
-                else {
-                    continue;
-                };
-                let mut xv = 0.0;
-                let mut others = Vec::new();
-                for (k, l) in &case.parameters {
-                    match (k == x, l) {
-                        (true, Level::Number(v)) => xv = *v,
-                        (true, _) => {}
-                        (false, l) => others.push(format!("{k}={l}")),
-                    }
-                }
-                let label = others.join(", ");
-                match series.iter_mut().find(|(l, _)| *l == label) {
-                    Some((_, pts)) => pts.push((xv, y)),
-                    None => series.push((label, vec![(xv, y)])),
-                }
+    let pairs: Vec<(&str, &str)> = plan
+        .collect
+        .iter()
+        .flat_map(|q| {
+            plan.parameters
+                .iter()
+                .filter(|p| numeric(p))
+                .map(move |x| (q.quantity.as_str(), x.as_str()))
+        })
+        .collect();
+    let drawn: Vec<Option<String>> = pairs
+        .par_iter()
+        .map(|(q, x)| figure(dir, plan, records, q, x))
+        .collect::<Result<_, _>>()?;
+    Ok(drawn.into_iter().flatten().collect())
+}
+
+/// One figure: quantity `q` against parameter `x`, a series per combination of the others.
+fn figure(
+    dir: &Path,
+    plan: &Plan,
+    records: &[Option<CaseRecord>],
+    q: &str,
+    x: &str,
+) -> Result<Option<String>, roadgrip_plot::PlotError> {
+    let Some(unit) = records
+        .iter()
+        .flatten()
+        .find_map(|r| r.value(q))
+        .map(|c| c.unit.clone())
+    else {
+        return Ok(None);
+    };
+    let mut series: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+    for (case, rec) in plan.cases.iter().zip(records) {
+        let Some(y) = rec
+            .as_ref()
+            .filter(|r| r.completed())
+            .and_then(|r| r.value(q))
+            .and_then(|c| c.value.parse::<f64>().ok())
+        else {
+            continue;
+        };
+        let mut xv = 0.0;
+        let mut others = Vec::new();
+        for (k, l) in &case.parameters {
+            match (k == x, l) {
+                (true, Level::Number(v)) => xv = *v,
+                (true, _) => {}
+                (false, l) => others.push(format!("{k}={l}")),
             }
-            if series.is_empty() {
-                continue;
-            }
-            if series.len() > MAX_SERIES {
-                let all = series.into_iter().flat_map(|(_, p)| p).collect();
-                series = vec![("all cases".into(), all)];
-            }
-            let y_label = if unit == "-" {
-                q.quantity.clone()
-            } else {
-                format!("{} [{unit}]", q.quantity)
-            };
-            let mut chart = Chart::new(
-                &format!("{}: {} against {x}", plan.name, q.quantity),
-                x,
-                &y_label,
-            );
-            for (label, mut pts) in series {
-                pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                let mut s = Series::points(if label.is_empty() { "cases" } else { &label }, pts);
-                s.mark = Mark::LineAndPoints;
-                chart = chart.with(s);
-            }
-            let stem = format!("plots/{}-vs-{}", q.quantity, x.replace('.', "_"));
-            chart.write(&dir.join(&stem))?;
-            written.push(stem);
+        }
+        let label = others.join(", ");
+        match series.iter_mut().find(|(l, _)| *l == label) {
+            Some((_, pts)) => pts.push((xv, y)),
+            None => series.push((label, vec![(xv, y)])),
         }
     }
-    Ok(written)
+    if series.is_empty() {
+        return Ok(None);
+    }
+    if series.len() > MAX_SERIES {
+        let all = series.into_iter().flat_map(|(_, p)| p).collect();
+        series = vec![("all cases".into(), all)];
+    }
+    let y_label = if unit == "-" {
+        q.to_string()
+    } else {
+        format!("{q} [{unit}]")
+    };
+    let mut chart = Chart::new(&format!("{}: {q} against {x}", plan.name), x, &y_label);
+    for (label, mut pts) in series {
+        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut s = Series::points(if label.is_empty() { "cases" } else { &label }, pts);
+        s.mark = Mark::LineAndPoints;
+        chart = chart.with(s);
+    }
+    let stem = format!("plots/{q}-vs-{}", x.replace('.', "_"));
+    chart.write(&dir.join(&stem))?;
+    Ok(Some(stem))
 }
 
 /// `report.md`: what ran, the tables, the regressions, the figures and the failures.
