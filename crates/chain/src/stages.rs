@@ -17,6 +17,9 @@ use std::sync::Mutex;
 /// What a stage hands back: its headline results, or why it failed.
 pub type StageResult = Result<Summary, String>;
 
+/// The scenario inputs a stage reads, as (name, value) pairs.
+pub type Inputs = Vec<(&'static str, String)>;
+
 /// Everything a stage call needs: the scenario, its own output directory, where its upstream
 /// stages wrote, and whether to draw its plots (a study's cases skip them).
 pub struct StageCall<'a> {
@@ -33,7 +36,7 @@ pub struct Stage {
     pub needs: &'static [&'static str],
     /// The scenario inputs this stage reads, as (name, value) pairs: with the keys of its
     /// upstream stages they make its cache key. Files are named by their SHA-256.
-    pub inputs: fn(&Scenario) -> Result<Vec<(&'static str, String)>, String>,
+    pub inputs: fn(&Scenario) -> Result<Inputs, String>,
     /// The quantities of its `summary.csv` a study may collect (`avg_*`: one per region).
     pub writes: &'static [&'static str],
     /// The rows shown on screen by `roadgrip run`.
@@ -209,7 +212,7 @@ fn file_key(path: &Path) -> Result<String, String> {
         .map_err(|e| e.to_string())
 }
 
-fn prony_inputs(s: &Scenario) -> Result<Vec<(&'static str, String)>, String> {
+fn prony_inputs(s: &Scenario) -> Result<Inputs, String> {
     let rheology = match &s.rheology {
         Some(p) => file_key(p)?,
         None => "embedded".into(),
@@ -221,7 +224,7 @@ fn prony_inputs(s: &Scenario) -> Result<Vec<(&'static str, String)>, String> {
     ])
 }
 
-fn tire_inputs(s: &Scenario) -> Result<Vec<(&'static str, String)>, String> {
+fn tire_inputs(s: &Scenario) -> Result<Inputs, String> {
     let tire = if s.tire.ends_with(".ron") {
         file_key(Path::new(&s.tire))?
     } else {
