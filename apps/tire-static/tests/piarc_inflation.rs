@@ -6,8 +6,9 @@
 //! a cord be slightly compressed, here by less than a tenth of the largest tension (the
 //! misplaced belts were compressed by as much as they were stretched in the crown).
 
-use roadgrip_fem::solid::{fibre_direction, fibre_membrane, NeoHooke};
+use roadgrip_fem::solid::NeoHooke;
 use roadgrip_structure::cli::Mesher;
+use roadgrip_structure::membrane_forces::layer_cord_forces;
 use roadgrip_structure::newton::{Options, Road, Solver, Target};
 use roadgrip_structure::tire::{layer_kind, TireMaterials, TireModel};
 use tire_static::TireMesher;
@@ -46,41 +47,32 @@ fn test_piarc_inflates_to_200_kpa_with_the_crown_cords_in_tension() {
         report.increments,
         report.iterations
     );
-    let u = &solver.u;
-    // per layer: (sum N, count, min N, max N)
-    let mut stats = vec![(0.0, 0usize, f64::INFINITY, f64::NEG_INFINITY); m.layers.len()];
-    for mb in &m.membranes {
-        let name = &mesh.rebar[mb.layer].name;
-        if layer_kind(name) != Some("belt") && name != "CAP" {
-            continue;
-        }
-        let x0: [[f64; 3]; 4] = std::array::from_fn(|a| m.nodes[mb.nodes[a] as usize]);
-        let x: [[f64; 3]; 4] = std::array::from_fn(|a| {
-            let d = 3 * mb.nodes[a] as usize;
-            [x0[a][0] + u[d], x0[a][1] + u[d + 1], x0[a][2] + u[d + 2]]
-        });
-        let refd = m.fibre_reference;
-        let dir = |p: &[f64; 3], g1: &[f64; 3], g2: &[f64; 3]| {
-            fibre_direction(g1, g2, &refd.at(p), mb.angle_rad)
-        };
-        let mut f = [0.0; 12];
-        let n = fibre_membrane(&m.layers[mb.layer], &x0, &x, dir, &mut f, None, false);
-        let st = &mut stats[mb.layer];
-        *st = (st.0 + n, st.1 + 1, st.2.min(n), st.3.max(n));
-    }
-    for (l, &(sum, count, min, max)) in stats.iter().enumerate() {
-        if count == 0 {
-            continue;
-        }
+    let forces = layer_cord_forces(m, &solver.u);
+    // the layers under test: the steel belts and the cap (the mesher names them)
+    let tested: Vec<usize> = (0..mesh.rebar.len())
+        .filter(|&l| layer_kind(&mesh.rebar[l].name) == Some("belt") || mesh.rebar[l].name == "CAP")
+        .collect();
+    let names: Vec<&str> = tested.iter().map(|&l| mesh.rebar[l].name.as_str()).collect();
+    assert_eq!(
+        names.iter().filter(|n| layer_kind(n) == Some("belt")).count(),
+        2,
+        "two belts expected among the layers {names:?}"
+    );
+    assert!(names.contains(&"CAP"), "a CAP layer expected among {names:?}");
+    for &l in &tested {
         let name = &mesh.rebar[l].name;
+        let f = forces[l];
         println!(
-            "{name}: mean {:.0} N/m, min {min:.0}, max {max:.0}",
-            sum / count as f64
+            "{name}: {} membranes, mean {:.0} N/m, min {:.0}, max {:.0}",
+            f.count, f.mean_n_per_m, f.min_n_per_m, f.max_n_per_m
         );
-        assert!(sum > 0.0, "{name}: the layer is compressed on average");
+        assert!(f.count > 0, "{name}: the layer has no membranes");
+        assert!(f.mean_n_per_m > 0.0, "{name}: the layer is compressed on average");
         assert!(
-            min > -0.1 * max,
-            "{name}: compressed by {min:.0} N/m (max {max:.0})"
+            f.min_n_per_m > -0.1 * f.max_n_per_m,
+            "{name}: compressed by {:.0} N/m (max {:.0})",
+            f.min_n_per_m,
+            f.max_n_per_m
         );
     }
 }

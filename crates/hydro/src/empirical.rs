@@ -392,12 +392,20 @@ mod tests {
         assert!((a - b).abs() <= rel * b.abs(), "{a} vs {b}");
     }
 
+    /// Horne's NASA forms in their own units, knots and psi: 9 sqrt(p) for the rolling tire
+    /// (the form the thesis prints with its Table 6.1) and 7.7 sqrt(p) for the locked wheel
+    /// (the NASA spin-down companion). The metric 6.36 and 5.43 sqrt(p) km/h (p in kPa) are
+    /// their conversions, rounded: within 0.3 % over 100-1000 kPa.
     #[test]
-    fn test_nasa_rolling_and_locked_exact() {
-        assert_eq!(nasa_rolling_kmh(200.0), 6.36 * 200f64.sqrt());
-        assert_eq!(nasa_locked_kmh(100.0), 54.3);
-        // 6.36 sqrt(200) = 89.944 km/h
-        close(nasa_rolling_kmh(200.0), 89.944_2, 1e-5);
+    fn test_nasa_rolling_and_locked_match_horne_9_and_7_7_sqrt_psi_knots() {
+        let knot_m_s = 1852.0 / 3600.0;
+        for p_kpa in [100.0, 165.0, 200.0, 250.0, 500.0, 1000.0] {
+            let p_psi = p_kpa * 1e3 / PSI_PA;
+            let rolling_kmh = 9.0 * p_psi.sqrt() * knot_m_s * 3.6;
+            let locked_kmh = 7.7 * p_psi.sqrt() * knot_m_s * 3.6;
+            close(nasa_rolling_kmh(p_kpa), rolling_kmh, 3e-3);
+            close(nasa_locked_kmh(p_kpa), locked_kmh, 3e-3);
+        }
     }
 
     #[test]
@@ -452,12 +460,21 @@ mod tests {
         close(gallaway_1979_mph(10.0, 30.0, 10.0, 0.1, 0.04), 56.906, 2e-4);
     }
 
+    /// PAVDRN's thick-film form (6.56) is Gallaway's A (6.53) with the film in mm and the
+    /// texture converted to inches: pavdrn / 4.94 equals Gallaway's speed divided by its
+    /// SD^0.04 p^0.3 (TRD + 1)^0.06, within the rounding of 12.64, 35.15 and 0.0393 (0.1 %),
+    /// over films of 2.4-20 mm and textures of 0.3-3 mm (both branches of the max).
     #[test]
-    fn test_gallaway_metric_constants_of_pavdrn() {
-        // PAVDRN's A with t in mm is Gallaway's A with t in inches.
-        let f = 25.4f64.powf(0.06);
-        close(10.409 * f, 12.64, 1e-3);
-        close(28.952 * f, 35.15, 1e-3);
+    fn test_pavdrn_thick_film_is_gallaway_a_with_the_film_in_mm() {
+        let (sd, p_psi, trd) = (10.0, 24.0, 8.0);
+        let factor = f64::powf(sd, 0.04) * f64::powf(p_psi, 0.3) * f64::powf(trd + 1.0, 0.06);
+        for t_mm in [2.4, 3.0, 5.0, 10.0, 20.0] {
+            for mtd_mm in [0.3, 1.0, 3.0] {
+                let a_gallaway =
+                    gallaway_1979_mph(sd, p_psi, trd, t_mm / 25.4, mtd_mm / 25.4) / factor;
+                close(pavdrn_kmh(t_mm, mtd_mm) / 4.94, a_gallaway, 1e-3);
+            }
+        }
     }
 
     #[test]
@@ -480,11 +497,22 @@ mod tests {
         );
     }
 
+    /// The SI water depth against the metric form of the literature, d = 0.01485 T^0.11
+    /// L^0.43 I^0.59 S^-0.42 - T (d, T in mm, L in m, I in mm/h), which the imperial 3.38e-3
+    /// with T^0.11 converts to (0.2 %, the rounding of 0.01485).
     #[test]
-    fn test_gallaway_water_depth_metric_constant() {
-        // The imperial 3.38e-3 with T^0.11 converts to the metric 0.01485 (mm, m, mm/h).
-        let k = 3.38e-3 * 25.4f64.powf(1.0 - 0.11 - 0.59) * (1.0 / FOOT_M).powf(0.43);
-        close(k, 0.01485, 2e-3);
+    fn test_gallaway_water_depth_matches_the_metric_form_with_0_01485() {
+        for (t_mm, l_m, i_mm_h, s) in [(1.0, 7.3, 50.0, 0.02), (0.5, 3.5, 25.0, 0.025)] {
+            let metric_mm = 0.01485
+                * f64::powf(t_mm, 0.11)
+                * f64::powf(l_m, 0.43)
+                * f64::powf(i_mm_h, 0.59)
+                * f64::powf(s, -0.42)
+                - t_mm;
+            let si_m = gallaway_water_depth_m(t_mm * 1e-3, l_m, i_mm_h * 1e-3 / 3600.0, s);
+            // relative to the film above the surface (the texture term is exact in both)
+            close(si_m * 1e3 + t_mm, metric_mm + t_mm, 2e-3);
+        }
         // hand: T = 0.04 in, L = 24 ft, I = 2 in/h, S = 0.02:
         // 3.38e-3 * 0.04^0.11 * 24^0.43 * 2^0.59 * 0.02^-0.42 - 0.04
         // = 3.38e-3 * 0.701821 * 3.921849 * 1.505247 * 5.170915 - 0.04 = 0.032412 in

@@ -1,10 +1,12 @@
-//! Time loop shared by the cases: steps a [`Fluid`] to an end time with a progress bar,
-//! honours Ctrl-C, checks mass and volume fractions, and measures the cell-update rate.
+//! Time loop shared by the cases: steps a [`Fluid`] to an end time with progress on stderr
+//! ([`roadgrip_state::progress`]: a live line of time step, step size, simulated time, elapsed
+//! and estimated rest in a terminal, one line per run in a log), honours Ctrl-C, checks mass
+//! and volume fractions, and measures the cell-update rate.
 
 use crate::fluid::Fluid;
 use crate::Error;
-use indicatif::{ProgressBar, ProgressStyle};
 use roadgrip_state::hydro::SolverRecord;
+use roadgrip_state::progress::{Progress, ProgressMode, TimeStatus};
 use std::time::Instant;
 
 /// Largest relative mass error a run may end with.
@@ -36,17 +38,7 @@ fn advance_in_pool(
     show: bool,
     mut each: impl FnMut(&Fluid) + Send,
 ) -> SolverRecord {
-    let bar = if show {
-        ProgressBar::new(1000)
-    } else {
-        ProgressBar::hidden()
-    };
-    bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:30}] {percent}% {msg}")
-            .expect("valid progress template")
-            .progress_chars("=> "),
-    );
-    bar.set_prefix(case.to_string());
+    let progress = Progress::new(case, ProgressMode::detect(!show));
     let started = Instant::now();
     let steps0 = fluid.steps;
     let mut status = "completed".to_string();
@@ -55,19 +47,26 @@ fn advance_in_pool(
             status = format!("interrupted at t = {:.6} s", fluid.time);
             break;
         }
+        let before = fluid.time;
         if let Err(e) = fluid.step(t_end) {
             status = format!("unstable: {e}");
             break;
         }
         each(fluid);
-        if fluid.steps.is_multiple_of(20) {
-            bar.set_position((1000.0 * fluid.time / t_end) as u64);
-            bar.set_message(format!("t = {:.4} s", fluid.time));
-        }
+        progress.time(&TimeStatus {
+            step: fluid.steps - steps0,
+            time_s: fluid.time,
+            end_s: t_end,
+            dt_s: fluid.time - before,
+        });
     }
-    bar.finish_and_clear();
     let wall = started.elapsed().as_secs_f64();
     let steps = fluid.steps - steps0;
+    progress.finish(&format!(
+        "{steps} steps to t = {:.6} s on {} cells, {status}",
+        fluid.time,
+        fluid.grid.cells()
+    ));
     let cells = fluid.grid.cells() as u64;
     SolverRecord {
         case: case.to_string(),

@@ -107,11 +107,6 @@ pub enum CcxError {
     Io(PathBuf, std::io::Error),
 }
 
-/// Whether `ccx` can be started.
-pub fn have_ccx() -> bool {
-    Command::new("ccx").arg("-v").output().is_ok()
-}
-
 /// A finished ccx run.
 #[derive(Debug, Clone)]
 pub struct CcxRun {

@@ -571,6 +571,12 @@ fn errors(p: &roadgrip_state::footprint::LoadPoint, length: f64, width: f64) -> 
     ((p.length_m - length) / length, (p.width_m - width) / width)
 }
 
+/// Score of a calibration trial from its relative footprint errors (length, width): the
+/// larger magnitude, so the match is judged in both dimensions. The trial of least score wins.
+pub fn calibration_score(length_err: f64, width_err: f64) -> f64 {
+    length_err.abs().max(width_err.abs())
+}
+
 fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut prov = ProvenanceBuilder::new("tire-static calibrate", env!("CARGO_PKG_VERSION"));
@@ -704,8 +710,7 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
                         1e3 * p.width_m,
                         100.0 * ew,
                     ]);
-                    // the larger of the two errors: the match is judged in both dimensions
-                    let score = el.abs().max(ew.abs());
+                    let score = calibration_score(el, ew);
                     if c.verbose {
                         eprintln!(
                             "tire-static calibrate: {trial} -> {:.1} x {:.1} mm",

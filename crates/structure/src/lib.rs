@@ -12,6 +12,7 @@ pub mod ccx_results;
 pub mod cli;
 pub mod contact_edge;
 pub mod footprint;
+pub mod membrane_forces;
 pub mod meshgen;
 pub mod model;
 pub mod newton;

@@ -8,13 +8,15 @@
 //! from the load; the cord layer (E A / s per unit width, along z on the face x = 0) adds
 //! N w lambda with N = E A / s (lambda^2 - 1) / 2 (Green-Lagrange fibre strain). The road
 //! rises by the gap, the shortening h (1 - lambda) and the penalty penetration p / k.
-//! Skipped with a note when `ccx` is not on PATH (CI installs calculix-ccx).
+//! Ignored by default (needs `ccx`); `-- --ignored` runs it,
+//! and `roadgrip_state::reference_program` says what happens when `ccx` is missing.
 
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
 use roadgrip_structure::ccx_deck::{
     write_deck, DeckOptions, RoadDrive, RoadLoad, CONTACT_SET, ROAD_SET,
 };
-use roadgrip_structure::ccx_results::{have_ccx, run_ccx};
+use roadgrip_state::reference_program::ccx_or_skip;
+use roadgrip_structure::ccx_results::run_ccx;
 use roadgrip_structure::meshgen::{Grid, Side};
 use roadgrip_structure::model::{tributary_areas, Contact, FibreReference, Membrane, Model};
 
@@ -197,18 +199,18 @@ fn check(name: &str, with_cords: Option<(FibreReference, f64)>) {
 }
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_rubber_block_pressed_by_rigid_road_matches_uniaxial_neo_hooke() {
-    if !have_ccx() {
-        println!("note: ccx not on PATH, CalculiX test skipped (apt-get install calculix-ccx)");
+    if !ccx_or_skip("test_ccx_rubber_block_pressed_by_rigid_road_matches_uniaxial_neo_hooke") {
         return;
     }
     check("rubber", None);
 }
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_block_with_cords_along_the_load_matches_fibre_only_rule_of_mixtures() {
-    if !have_ccx() {
-        println!("note: ccx not on PATH, CalculiX test skipped (apt-get install calculix-ccx)");
+    if !ccx_or_skip("test_ccx_block_with_cords_along_the_load_matches_fibre_only_rule_of_mixtures") {
         return;
     }
     // cords along z: the fixed reference z at angle 0, and the reference y turned by 90 deg
@@ -226,9 +228,9 @@ fn test_ccx_block_with_cords_along_the_load_matches_fibre_only_rule_of_mixtures(
 }
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_block_under_road_displacement_control_reacts_the_closed_form_load() {
-    if !have_ccx() {
-        println!("note: ccx not on PATH, CalculiX test skipped (apt-get install calculix-ccx)");
+    if !ccx_or_skip("test_ccx_block_under_road_displacement_control_reacts_the_closed_form_load") {
         return;
     }
     // the road lifted to the closed-form rise of 1500 N: its reaction is that load

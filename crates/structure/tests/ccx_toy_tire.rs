@@ -8,22 +8,23 @@
 //! in the bending of the nearly incompressible wall. roadgrip's own fully integrated hex8
 //! (`Volumetric::PerPoint`, the volumetric energy at every Gauss point as in C3D8) gives 6.176
 //! mm against C3D8's 6.042 mm (-2.2 %): the pair is also checked, deflection within 5 % (the
-//! print, one or two node rows long on this mesh, is not). Skipped with a note when `ccx` is
-//! not on PATH.
+//! print, one or two node rows long on this mesh, is not). Ignored by default (needs `ccx`);
+//! `-- --ignored` runs it, and `roadgrip_state::reference_program` says what happens when `ccx`
+//! is missing.
 
 use roadgrip_fem::solid::{NeoHooke, Volumetric};
+use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_structure::ccx_deck::{DeckOptions, HexElement};
 use roadgrip_structure::ccx_footprint::ccx_footprint;
-use roadgrip_structure::ccx_results::have_ccx;
 use roadgrip_structure::footprint::{run_static, StaticCase};
 use roadgrip_structure::newton::Options;
 use roadgrip_structure::tire::{TireMaterials, TireModel};
 use roadgrip_structure::toy::ToyTire;
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_toy_tire_footprint_matches_roadgrip() {
-    if !have_ccx() {
-        println!("note: ccx not on PATH, CalculiX test skipped (apt-get install calculix-ccx)");
+    if !ccx_or_skip("test_ccx_toy_tire_footprint_matches_roadgrip") {
         return;
     }
     let mesh = ToyTire {

@@ -1,6 +1,14 @@
-//! The toy tire through inflation and a wheel load.
+//! The toy tire through inflation and a wheel load: a footprint, and the forces in balance.
+//!
+//! Balance (statics of the converged state): the road, load-controlled at W, pushes the tire
+//! up by the contact force, which Newton's stop (|R_free| <= tolerance x reference force)
+//! holds at W to within that bound; the rim carries the same load down (the sum of the
+//! vertical reactions at the fixed rim dofs is -W: the elements' internal forces sum to zero
+//! and the follower pressure on the cavity, bounded by the fixed rim, has no net vertical
+//! force), to within the sum of the free residuals.
 
 use roadgrip_fem::solid::NeoHooke;
+use roadgrip_structure::assembly::{LoadAt, TangentKind};
 use roadgrip_structure::footprint::{run_static, StaticCase};
 use roadgrip_structure::newton::Options;
 use roadgrip_structure::tire::{TireMaterials, TireModel};
@@ -21,7 +29,7 @@ fn test_toy_tire_inflates_and_makes_a_footprint() {
         },
     };
     let t = std::time::Instant::now();
-    let (res, _) = run_static(&tm, &case, |s| eprintln!("{s}"))
+    let (res, solver) = run_static(&tm, &case, |s| eprintln!("{s}"))
         .map_err(|f| f.error)
         .unwrap();
     eprintln!(
@@ -35,4 +43,51 @@ fn test_toy_tire_inflates_and_makes_a_footprint() {
     // the peak nodal pressure bounds the mean from above; the road carries the load
     assert!(last.mean_pressure_pa > 0.0 && last.mean_pressure_pa <= last.peak_pressure_pa);
     assert!(res.points[1].deflection_m > res.points[0].deflection_m);
+
+    // force balance at the last load
+    let w = *case.loads_n.last().unwrap();
+    let m = &tm.model;
+    let mut r = vec![0.0; solver.u.len()];
+    let reference = solver
+        .system
+        .assemble(
+            &solver.u,
+            &LoadAt {
+                pressure: case.inflation_pa,
+                road_force: w,
+            },
+            TangentKind::Symmetric,
+            &mut r,
+            None,
+        )
+        .expect("the converged state has no inverted element");
+    let bound = case.options.tolerance * reference;
+    let road_z = 3 * m.road_node().expect("the tire model has a road") + 2;
+    let mut fixed = vec![false; r.len()];
+    for &(d, _) in &m.fixed {
+        fixed[d] = true;
+    }
+    let free_sum_z: f64 = (0..r.len())
+        .filter(|&d| !fixed[d] && d % 3 == 2)
+        .map(|d| r[d].abs())
+        .sum();
+    let rim_z: f64 = m
+        .fixed
+        .iter()
+        .filter(|&&(d, _)| d % 3 == 2 && d != road_z)
+        .map(|&(d, _)| r[d])
+        .sum();
+    let contact = solver.contact_force();
+    eprintln!(
+        "W = {w} N: contact force {contact:.6} N, rim reaction {rim_z:.6} N; Newton bound {bound:.3e} N, sum of free |R_z| {free_sum_z:.3e} N"
+    );
+    assert!(
+        (contact - w).abs() <= bound,
+        "contact force {contact} N against the wheel load {w} N (Newton bound {bound:.3e} N)"
+    );
+    assert!(
+        (rim_z + w).abs() <= free_sum_z + 1e-9 * w,
+        "rim reaction {rim_z} N against -{w} N (free residuals {free_sum_z:.3e} N)"
+    );
+    assert!(free_sum_z < 1e-3 * w, "free residuals {free_sum_z} N");
 }

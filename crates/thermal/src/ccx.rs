@@ -205,8 +205,3 @@ pub fn run(deck: &str, dir: &Path, job: &str, n_nodes: usize) -> Result<(Vec<f64
     })?;
     Ok((parse_dat(&text, n_nodes)?, secs))
 }
-
-/// Whether `ccx` is on the PATH.
-pub fn available() -> bool {
-    std::process::Command::new("ccx").arg("-v").output().is_ok()
-}

@@ -12,6 +12,7 @@ use clap::Parser;
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::material::Material;
 use roadgrip_state::operating::{Operating, CONTAINED_AIR_RISE_K};
+use roadgrip_state::progress::{Progress, ProgressMode, TimeStatus};
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::temperature::{
@@ -81,6 +82,10 @@ pub struct Args {
     /// Local error tolerance per time step, K (default 0.01).
     #[arg(long, requires = "transient")]
     pub tolerance: Option<f64>,
+    /// No progress of the transient on stderr (otherwise a live line in a terminal, one line
+    /// in a log).
+    #[arg(long)]
+    pub quiet: bool,
     /// Override a film coefficient, W/(m^2 K): TREAD_SURFACE (tread to air),
     /// SIDEWALL_SURFACE, RIM, CAVITY, CONTACT (tread to pavement). Repeatable.
     #[arg(long = "h")]
@@ -412,12 +417,28 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             };
             let mut te = vec![0.0; su.mesh.mesh2d.cells.len()];
             let mut hottest = (f64::NEG_INFINITY, 0.0);
+            let progress = Progress::new("tire-heat", ProgressMode::detect(args.quiet));
+            let mut last = TimeStatus {
+                step: 0,
+                time_s: 0.0,
+                end_s: o.until_s,
+                dt_s: 0.0,
+            };
             let tr = transient::solve(
                 &model,
                 &mut sys,
                 &t_init,
                 o,
                 |time, t| {
+                    if time > last.time_s {
+                        last = TimeStatus {
+                            step: last.step + 1,
+                            time_s: time,
+                            end_s: o.until_s,
+                            dt_s: time - last.time_s,
+                        };
+                        progress.time(&last);
+                    }
                     let top = t.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
                     if top > hottest.0 {
                         hottest = (top, time);
@@ -430,6 +451,10 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
                 },
                 roadgrip_state::interrupt::interrupted,
             )?;
+            progress.finish(&format!(
+                "transient, {} steps ({} rejected, {} factorisations) to t = {} s",
+                tr.steps, tr.rejected, tr.factorisations, tr.end_time_s
+            ));
             if let Some(ss) = &steady_avgs {
                 rise_times = rise_time(&probes, ss, &h, initial, o.stop_at_s);
             }

@@ -1,7 +1,7 @@
 //! Cross-check against CalculiX (ccx): the same mesh, properties, sources and boundary
 //! conditions written as a DCAX4/DCAX3 heat-transfer deck, run by ccx, nodal temperatures
-//! compared. Runs when `ccx` is on the PATH (CI installs calculix-ccx) and skips with a note
-//! otherwise.
+//! compared. Ignored by default (needs `ccx`); `-- --ignored` runs it,
+//! and `roadgrip_state::reference_program` says what happens when `ccx` is missing.
 
 mod common;
 
@@ -9,6 +9,7 @@ use common::{film, props};
 use roadgrip_state::heat_source::{FaceFlux, HeatSource, SourceOrigin};
 use roadgrip_state::tire_mesh::{sets, TireMesh};
 use roadgrip_thermal::boundary::Condition;
+use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_thermal::ccx::{self, CcxAnalysis};
 use roadgrip_thermal::model::{cell_volumes, Model};
 use roadgrip_thermal::sample::{annulus, tire_section};
@@ -71,9 +72,9 @@ fn max_diff(a: &[f64], b: &[f64]) -> f64 {
 }
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_steady_tire_section_and_triangle_annulus_within_0_05_k() {
-    if !ccx::available() {
-        eprintln!("NOTE: ccx (CalculiX) is not on the PATH; the CalculiX cross-check is skipped");
+    if !ccx_or_skip("test_ccx_steady_tire_section_and_triangle_annulus_within_0_05_k") {
         return;
     }
     let (mesh, src, conds) = section_case();
@@ -142,9 +143,9 @@ fn test_ccx_steady_tire_section_and_triangle_annulus_within_0_05_k() {
 }
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_transient_tire_section_warm_up_and_cool_down_within_0_05_k() {
-    if !ccx::available() {
-        eprintln!("NOTE: ccx (CalculiX) is not on the PATH; the CalculiX cross-check is skipped");
+    if !ccx_or_skip("test_ccx_transient_tire_section_warm_up_and_cool_down_within_0_05_k") {
         return;
     }
     let (mesh, src, conds) = section_case();

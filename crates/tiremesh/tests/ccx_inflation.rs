@@ -1,17 +1,15 @@
 //! CalculiX reads the exported Abaqus input and inflates the tire: the test runs `ccx` on an
 //! inflation-only model (rim fixed, 200 kPa on the cavity) when `ccx` is on PATH and checks
 //! from its .dat output that the displacements are finite and the tread grows radially.
-//! Without `ccx` it prints a note and passes (CI installs Debian's calculix-ccx).
+//! Ignored by default (needs `ccx`); `-- --ignored` runs it,
+//! and `roadgrip_state::reference_program` says what happens when `ccx` is missing.
 
+use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_tiremesh::export_inp::{inp_2d, inp_3d, Inflation, Rubber};
 use roadgrip_tiremesh::mesh::{build, RevolveOptions};
 use roadgrip_tiremesh::presets::preset;
 use std::path::Path;
 use std::process::Command;
-
-fn have_ccx() -> bool {
-    Command::new("ccx").arg("-v").output().is_ok()
-}
 
 /// Displacements (node, u) of the last block of `.dat`.
 fn last_displacements(dat: &str) -> Vec<(u32, [f64; 3])> {
@@ -52,9 +50,9 @@ fn run_ccx(dir: &Path, stem: &str) -> String {
 }
 
 #[test]
+#[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_inflates_the_exported_piarc_section_and_tire() {
-    if !have_ccx() {
-        println!("note: ccx not on PATH, CalculiX test skipped (apt-get install calculix-ccx)");
+    if !ccx_or_skip("test_ccx_inflates_the_exported_piarc_section_and_tire") {
         return;
     }
     let (mut spec, _) = preset("piarc-165r15").unwrap();
