@@ -100,10 +100,7 @@ fn test_calibrate_writes_the_trial_ranked_first_by_the_larger_error_not_the_rss(
     let mut best_margin = 0.05;
     for i in 0..=80 {
         for j in 0..=80 {
-            let m = (
-                l0 * (0.6 + 0.01 * i as f64),
-                w0 * (0.6 + 0.01 * j as f64),
-            );
+            let m = (l0 * (0.6 + 0.01 * i as f64), w0 * (0.6 + 0.01 * j as f64));
             if pick(&first, m, calibration_score) == pick(&first, m, hypot) {
                 continue;
             }
@@ -120,7 +117,11 @@ fn test_calibrate_writes_the_trial_ranked_first_by_the_larger_error_not_the_rss(
 
     let rows = calibrate(&out, measured.0, measured.1);
     let by_code = pick(&rows, measured, calibration_score);
-    assert_ne!(by_code, pick(&rows, measured, hypot), "{rows:?} vs {measured:?}");
+    assert_ne!(
+        by_code,
+        pick(&rows, measured, hypot),
+        "{rows:?} vs {measured:?}"
+    );
     let spec = std::fs::read_to_string(out.join("calibrated_tire.ron")).unwrap();
     let field = |name: &str| -> f64 {
         let key = format!("{name}: ");

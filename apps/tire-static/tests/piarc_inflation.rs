@@ -52,13 +52,22 @@ fn test_piarc_inflates_to_200_kpa_with_the_crown_cords_in_tension() {
     let tested: Vec<usize> = (0..mesh.rebar.len())
         .filter(|&l| layer_kind(&mesh.rebar[l].name) == Some("belt") || mesh.rebar[l].name == "CAP")
         .collect();
-    let names: Vec<&str> = tested.iter().map(|&l| mesh.rebar[l].name.as_str()).collect();
+    let names: Vec<&str> = tested
+        .iter()
+        .map(|&l| mesh.rebar[l].name.as_str())
+        .collect();
     assert_eq!(
-        names.iter().filter(|n| layer_kind(n) == Some("belt")).count(),
+        names
+            .iter()
+            .filter(|n| layer_kind(n) == Some("belt"))
+            .count(),
         2,
         "two belts expected among the layers {names:?}"
     );
-    assert!(names.contains(&"CAP"), "a CAP layer expected among {names:?}");
+    assert!(
+        names.contains(&"CAP"),
+        "a CAP layer expected among {names:?}"
+    );
     for &l in &tested {
         let name = &mesh.rebar[l].name;
         let f = forces[l];
@@ -67,7 +76,10 @@ fn test_piarc_inflates_to_200_kpa_with_the_crown_cords_in_tension() {
             f.count, f.mean_n_per_m, f.min_n_per_m, f.max_n_per_m
         );
         assert!(f.count > 0, "{name}: the layer has no membranes");
-        assert!(f.mean_n_per_m > 0.0, "{name}: the layer is compressed on average");
+        assert!(
+            f.mean_n_per_m > 0.0,
+            "{name}: the layer is compressed on average"
+        );
         assert!(
             f.min_n_per_m > -0.1 * f.max_n_per_m,
             "{name}: compressed by {:.0} N/m (max {:.0})",

@@ -283,7 +283,10 @@ mod tests {
             dt_s: 12.5,
         };
         assert_eq!(s.fraction(), 0.5);
-        assert_eq!(s.describe(), "step 120, t = 20 min 50 s of 41 min 40 s, dt 12.5 s");
+        assert_eq!(
+            s.describe(),
+            "step 120, t = 20 min 50 s of 41 min 40 s, dt 12.5 s"
+        );
     }
 
     #[test]

@@ -136,8 +136,16 @@ mod tests {
             .collect();
         let expect = layer.stiffness() * (lambda * lambda - 1.0) / 2.0;
         let n = membrane_cord_forces(&m, &u);
-        assert!((n[0] - expect).abs() < 1e-9 * expect, "{} vs {expect}", n[0]);
-        assert!(n[1].abs() < 1e-9 * expect, "cords across the stretch: {}", n[1]);
+        assert!(
+            (n[0] - expect).abs() < 1e-9 * expect,
+            "{} vs {expect}",
+            n[0]
+        );
+        assert!(
+            n[1].abs() < 1e-9 * expect,
+            "cords across the stretch: {}",
+            n[1]
+        );
         let per_layer = layer_cord_forces(&m, &u);
         assert_eq!(per_layer[0].count, 1);
         assert!((per_layer[0].mean_n_per_m - expect).abs() < 1e-9 * expect);

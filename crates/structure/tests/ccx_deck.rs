@@ -12,10 +12,10 @@
 //! and `roadgrip_state::reference_program` says what happens when `ccx` is missing.
 
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
+use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_structure::ccx_deck::{
     write_deck, DeckOptions, RoadDrive, RoadLoad, CONTACT_SET, ROAD_SET,
 };
-use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_structure::ccx_results::run_ccx;
 use roadgrip_structure::meshgen::{Grid, Side};
 use roadgrip_structure::model::{tributary_areas, Contact, FibreReference, Membrane, Model};
@@ -210,7 +210,8 @@ fn test_ccx_rubber_block_pressed_by_rigid_road_matches_uniaxial_neo_hooke() {
 #[test]
 #[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]
 fn test_ccx_block_with_cords_along_the_load_matches_fibre_only_rule_of_mixtures() {
-    if !ccx_or_skip("test_ccx_block_with_cords_along_the_load_matches_fibre_only_rule_of_mixtures") {
+    if !ccx_or_skip("test_ccx_block_with_cords_along_the_load_matches_fibre_only_rule_of_mixtures")
+    {
         return;
     }
     // cords along z: the fixed reference z at angle 0, and the reference y turned by 90 deg

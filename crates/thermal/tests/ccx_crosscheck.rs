@@ -7,9 +7,9 @@ mod common;
 
 use common::{film, props};
 use roadgrip_state::heat_source::{FaceFlux, HeatSource, SourceOrigin};
+use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_state::tire_mesh::{sets, TireMesh};
 use roadgrip_thermal::boundary::Condition;
-use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_thermal::ccx::{self, CcxAnalysis};
 use roadgrip_thermal::model::{cell_volumes, Model};
 use roadgrip_thermal::sample::{annulus, tire_section};
