@@ -1,9 +1,10 @@
 //! Cord forces of the rebar membranes of a [`Model`] at a displacement, for post-processing
 //! and checks.
 //!
-//! The cord force per unit width of a membrane is N = (E A / s) E_ff, with E_ff = (|F a0|^2 -
-//! 1) / 2 the Green-Lagrange strain along the reference cord direction a0, averaged over the
-//! membrane's reference area (the value [`fibre_membrane`] returns), N/m. Positive in tension.
+//! The cord force per unit width of a membrane is N = (E A / s) E_ff, with the
+//! Green-Lagrange strain E_ff = (|F a0|^2 - 1) / 2 along the reference cord direction a0,
+//! averaged over the membrane's reference area (the value [`fibre_membrane`] returns), N/m.
+//! Positive in tension.
 
 use crate::model::Model;
 use rayon::prelude::*;
