@@ -12,6 +12,7 @@ pub mod assembly;
 pub mod contact;
 pub mod contact_edge;
 pub mod load_path;
+pub mod membrane_forces;
 pub mod meshgen;
 pub mod model;
 pub mod newton;
