@@ -138,6 +138,24 @@ fn hydroplane_step(step: &Step) -> StepResult {
 /// Stages of the design that are not built yet; the run names them instead of pretending.
 const NOT_BUILT: &[&str] = &["tire-roll", "dissipate"];
 
+/// Stages that read another stage's output and cannot run without it: (stage, what it needs).
+const NEEDS: &[(&str, &str, &str)] = &[("tire-heat", "tire-mesh", "tire-mesh/tire_mesh.ron")];
+
+/// Refuse a `--skip` that leaves a later stage without its input, before any work starts.
+fn check_skips(skip: &[String]) -> Result<(), ChainError> {
+    for &(stage, needs, file) in NEEDS {
+        if skip.iter().any(|s| s == needs) && !skip.iter().any(|s| s == stage) {
+            return Err(ChainError::Stage {
+                stage: needs.into(),
+                message: format!(
+                    "--skip {needs} leaves stage {stage} without its input {file}; skip {stage} too (--skip {stage})"
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
 pub fn run(
     scenario_path: Option<&Path>,
     out: Option<PathBuf>,
@@ -156,6 +174,7 @@ pub fn run(
             ),
         });
     }
+    check_skips(skip)?;
     let stages: Vec<&Stage> = STAGES
         .iter()
         .filter(|s| !skip.iter().any(|n| n == s.name))
@@ -171,8 +190,14 @@ pub fn run(
                 action: "read",
                 source,
             })?;
+            let scenario = Scenario::parse(p, &text)?;
+            scenario.check_references(
+                &p.display().to_string(),
+                roadgrip_tiremesh::presets::known,
+                roadgrip_pavement::mix::MixSpec::known,
+            )?;
             (
-                Scenario::parse(p, &text)?,
+                scenario,
                 InputFile::from_bytes(&p.display().to_string(), text.as_bytes()),
             )
         }
@@ -188,6 +213,7 @@ pub fn run(
         ),
     };
     let dir = out.unwrap_or_else(|| default_run_dir(&scenario.name));
+    let _lock = roadgrip_state::lock::OutputLock::acquire(&dir, "roadgrip run")?;
     let mut prov = ProvenanceBuilder::new("roadgrip run", env!("CARGO_PKG_VERSION"));
     prov.input(input).parameter("run_directory", dir.display());
     write_operating(&dir, &scenario.operating, &prov)?;
@@ -222,10 +248,21 @@ pub fn run(
             scenario: &scenario,
             dir: dir.join(stage.name),
         };
+        // Until the stage ends, the record says the run stopped in it: true if the process is
+        // ended now (a second interrupt, a kill), and rewritten below when the stage returns.
+        write_document(
+            &record_path,
+            &Document::new(
+                record.clone(),
+                prov.finish(RunOutcome::Interrupted {
+                    at: format!("{}: started, not finished", stage.name),
+                }),
+            ),
+        )?;
         let started = Instant::now();
         let result = (stage.run)(&step);
         let outcome = match &result {
-            Ok(_) if roadgrip_state::interrupt::interrupted() => RunOutcome::Interrupted {
+            _ if roadgrip_state::interrupt::interrupted() => RunOutcome::Interrupted {
                 at: stage.name.into(),
             },
             Ok(_) => RunOutcome::Completed,
@@ -415,5 +452,37 @@ mod tests {
         let err = run(None, Some(dir.clone()), true, &["tire-rol".into()]).unwrap_err();
         assert!(err.to_string().contains("tire-rol") && err.to_string().contains("tire-static"));
         assert!(!dir.exists(), "nothing is written for a refused run");
+    }
+
+    #[test]
+    fn test_skip_tire_mesh_is_refused_upfront_naming_tire_heat() {
+        let dir = std::env::temp_dir().join(format!("roadgrip-skipmesh-{}", std::process::id()));
+        let err = run(None, Some(dir.clone()), true, &["tire-mesh".into()])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("tire-mesh") && err.contains("tire-heat"), "{err}");
+        assert!(!dir.exists(), "nothing is written for a refused run");
+        assert!(check_skips(&["tire-mesh".into(), "tire-heat".into()]).is_ok());
+    }
+
+    #[test]
+    fn test_scenario_with_unknown_tire_is_refused_before_any_stage_naming_the_field() {
+        let base = std::env::temp_dir().join(format!("roadgrip-badtire-{}", std::process::id()));
+        std::fs::create_dir_all(&base).unwrap();
+        let file = base.join("s.ron");
+        std::fs::write(&file, DEFAULT_SCENARIO.replace("\"piarc-165r15\"", "\"piarc\"")).unwrap();
+        let out = base.join("out");
+        let err = run(Some(&file), Some(out.clone()), true, &[])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("s.ron") && err.contains("`tire`") && !err.contains("--preset"), "{err}");
+        assert!(!out.exists(), "no stage ran");
+        std::fs::write(&file, DEFAULT_SCENARIO.replace("\"SMA\"", "\"SMAX\"")).unwrap();
+        let err = run(Some(&file), Some(out.clone()), true, &[])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("`mix`") && !err.contains("--mix"), "{err}");
+        assert!(!out.exists(), "no stage ran");
+        std::fs::remove_dir_all(base).unwrap();
     }
 }

@@ -144,6 +144,13 @@ pub struct RigidTireArgs {
 
 /// Run the subcommand; returns its headline results (also written to `DIR/summary.csv`).
 pub fn run(args: &Args) -> Result<Summary, Error> {
+    let (out, program) = match &args.command {
+        Command::Empirical(a) => (&a.out, "hydroplane empirical"),
+        Command::Dambreak(a) => (&a.out, "hydroplane dambreak"),
+        Command::StillWater(a) => (&a.out, "hydroplane still-water"),
+        Command::RigidTire(a) => (&a.out, "hydroplane rigid-tire"),
+    };
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, program)?;
     match &args.command {
         Command::Empirical(a) => run_empirical(a),
         Command::Dambreak(a) => run_dambreak(a),
@@ -203,11 +210,13 @@ pub fn empirical_inputs(a: &EmpiricalArgs) -> Result<Inputs, Error> {
         Some(s) => {
             let v: Result<Vec<f64>, _> = s.split(',').map(|x| x.trim().parse::<f64>()).collect();
             match v {
-                Ok(v) if v.len() == 5 => Some([v[0], v[1], v[2], v[3], v[4]]),
+                Ok(v) if v.len() == 5 && v.iter().all(|k| k.is_finite()) => {
+                    Some([v[0], v[1], v[2], v[3], v[4]])
+                }
                 _ => {
                     return Err(Error::input(
                         "--wambold-k",
-                        "expected five numbers k1,k2,k3,k4,k5",
+                        "expected five finite numbers k1,k2,k3,k4,k5",
                     ))
                 }
             }
@@ -511,7 +520,12 @@ fn run_rigid_tire(a: &RigidTireArgs) -> Result<Summary, Error> {
             rigid_tire::TireSource::Geometry {
                 name: name.to_string(),
                 load_n: quantity(load, Dimension::Force, "--load")?,
-                pressure_pa: quantity(pressure, Dimension::Pressure, "--pressure")?,
+                pressure_pa: quantity(pressure, Dimension::Pressure, "--pressure")
+                    .and_then(|p| {
+                        roadgrip_state::operating::check_inflation_pa("--pressure", p)
+                            .map_err(|problem| Error::input("--pressure", problem))?;
+                        Ok(p)
+                    })?,
             }
         }
     };
@@ -565,8 +579,13 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("CFL") || e.contains("non-finite"), "{e}");
-        let doc = read_document::<Hydro>(&out.join("hydro.ron")).unwrap();
+        assert!(!e.contains("--cfl"), "no such option: {e}");
+        let doc = roadgrip_state::read_record::<Hydro>(&out.join("hydro.ron")).unwrap();
         assert!(matches!(doc.provenance.outcome, RunOutcome::Failed { .. }));
+        let e = read_document::<Hydro>(&out.join("hydro.ron"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("failed"), "a failed run's state is no input: {e}");
         assert!(doc.payload.solver[0].status.starts_with("unstable"));
     }
 
@@ -765,5 +784,71 @@ mod tests {
         };
         let e = empirical_inputs(&a).unwrap_err().to_string();
         assert!(e.contains("--wambold-k"), "{e}");
+    }
+
+    fn empirical_at(pressure: &str, wambold_k: Option<&str>) -> EmpiricalArgs {
+        EmpiricalArgs {
+            pressure: pressure.into(),
+            water_depth: None,
+            mtd: None,
+            tread_depth: None,
+            footprint_aspect: None,
+            spin_down: 10.0,
+            wambold_k: wambold_k.map(str::to_string),
+            out: tmp("absurd"),
+        }
+    }
+
+    #[test]
+    fn test_empirical_pressure_of_1e30_or_200_pa_is_refused() {
+        for p in ["1e30", "200", "200Pa"] {
+            let e = run_empirical(&empirical_at(p, None)).unwrap_err().to_string();
+            assert!(e.contains("--pressure") && e.contains("2000000"), "{p}: {e}");
+        }
+        let e = run_empirical(&empirical_at("200", None)).unwrap_err().to_string();
+        assert!(e.contains("200kPa"), "the hint names the unit: {e}");
+        assert!(!tmp("absurd").join("hydro.ron").exists(), "nothing written");
+    }
+
+    #[test]
+    fn test_empirical_nan_in_wambold_k_is_refused() {
+        let e = empirical_inputs(&empirical_at("200kPa", Some("1,NaN,3,4,5")))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--wambold-k") && e.contains("finite"), "{e}");
+    }
+
+    #[test]
+    fn test_dambreak_with_100000_cells_per_a_is_refused_with_the_memory_figure() {
+        let out = tmp("huge_dambreak");
+        let e = run_dambreak(&dambreak(&out, 100_000, None))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("--cells-per-a") && e.contains("GB") && e.contains("limit"), "{e}");
+    }
+
+    #[test]
+    fn test_still_water_with_1um_cells_is_refused_with_the_memory_figure() {
+        let a = StillWaterArgs {
+            dim: 3,
+            depth: "0.4137m".into(),
+            width: "0.2m".into(),
+            cell: "1um".into(),
+            until: "1s".into(),
+            out: tmp("huge_still"),
+            quiet: true,
+        };
+        let e = run_still_water(&a).unwrap_err().to_string();
+        assert!(e.contains("--cell") && e.contains("limit"), "{e}");
+    }
+
+    #[test]
+    fn test_rigid_tire_with_0_01mm_cells_is_refused_with_the_memory_figure() {
+        let mut a = rigid(None, tmp("huge_rigid"), "80km/h");
+        a.cell = "0.01mm".into();
+        let t0 = std::time::Instant::now();
+        let e = run_rigid_tire(&a).unwrap_err().to_string();
+        assert!(e.contains("--cell") && e.contains("limit"), "{e}");
+        assert!(t0.elapsed().as_secs_f64() < 5.0, "refused before the work");
     }
 }

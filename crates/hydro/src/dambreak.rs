@@ -164,6 +164,7 @@ pub fn run(cfg: &Config) -> std::result::Result<Result, crate::Error> {
     let n = cfg.cells_per_a;
     let dx = cfg.a / n as f64;
     let grid = Grid::new(2, [4 * n, (5 * n).div_ceil(2), 1], dx, [0.0; 3]);
+    crate::memory::check("--cells-per-a", &grid, false)?;
     let c = cfg
         .sound_speed
         .unwrap_or_else(|| default_sound_speed(cfg.a));

@@ -169,7 +169,8 @@ impl Inputs {
             }
             _ => Ok(()),
         };
-        positive("--pressure", Some(self.pressure_pa))?;
+        roadgrip_state::operating::check_inflation_pa("--pressure", self.pressure_pa)
+            .map_err(|problem| crate::Error::input("--pressure", problem))?;
         positive("--water-depth", self.water_depth_m)?;
         positive("--mtd", self.mtd_m)?;
         positive("--footprint-aspect", self.footprint_aspect)?;

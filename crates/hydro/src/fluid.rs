@@ -95,7 +95,10 @@ impl Params {
             return Err(Error::input("--viscosity", "must be >= 0"));
         }
         if !(self.cfl > 0.0 && self.cfl <= 0.5) {
-            return Err(Error::input("--cfl", "must lie in (0, 0.5]"));
+            return Err(Error::input(
+                "Courant number (Params::cfl)",
+                "must lie in (0, 0.5]",
+            ));
         }
         Ok(())
     }
@@ -425,7 +428,7 @@ impl Fluid {
         }
         if adv > 0.5 {
             return Err(Error::Unstable(format!(
-                "advective CFL number {adv:.3} exceeds 0.5 at t = {:.6} s (step {}); lower --cfl or raise --sound-speed",
+                "advective CFL number {adv:.3} exceeds 0.5 at t = {:.6} s (step {}): the water sped up faster than the step allows; a higher sound speed shortens the step (dambreak: --sound-speed)",
                 self.time, self.steps
             )));
         }

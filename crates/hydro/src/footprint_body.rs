@@ -22,7 +22,7 @@ use crate::cap::cap_boundary_loops;
 use crate::tire_body::TireBody;
 use crate::Error;
 use roadgrip_state::footprint::Footprint;
-use roadgrip_state::{read_document, RunOutcome, StateError};
+use roadgrip_state::{read_document, StateError};
 use std::path::Path;
 
 /// How far the lowest tread node may lie from the road plane, m: the penalty contact's
@@ -32,19 +32,9 @@ pub const ROAD_TOLERANCE: f64 = 1.0e-3;
 
 /// Read `path` and build the rigid tire body.
 pub fn read(path: &Path) -> Result<TireBody, Error> {
+    // read_document refuses the footprint of a failed or interrupted run.
     let doc = read_document::<Footprint>(path)?;
     let ctx = path.display().to_string();
-    if doc.provenance.outcome != RunOutcome::Completed {
-        return Err(StateError::invalid(
-            &ctx,
-            "provenance.outcome",
-            format!(
-                "is {:?}; the rigid-tire case needs the footprint of a completed static run",
-                doc.provenance.outcome
-            ),
-        )
-        .into());
-    }
     let mut body = body_of(&doc.payload, &ctx)?;
     body.label = format!("FE footprint of {} ({})", doc.payload.tire, path.display());
     Ok(body)

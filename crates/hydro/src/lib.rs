@@ -21,6 +21,7 @@ pub mod error;
 pub mod fluid;
 pub mod footprint_body;
 pub mod grid;
+pub mod memory;
 pub mod plic;
 pub mod rigid_tire;
 pub mod runner;

@@ -154,6 +154,7 @@ impl Placed {
         let ny = (hb.y / dx).round() as usize;
         let nz = (hb.height / dx).ceil() as usize;
         let grid = Grid::new(3, [nx, ny, nz], dx, [hb.x.0, 0.0, 0.0]);
+        crate::memory::check("--cell", &grid, true)?;
         let surface = body.moving_surface(1.0);
         let field = rasterize(&grid, &surface, DEFAULT_SUB)?;
         Ok(Placed {

@@ -60,6 +60,7 @@ pub fn run(cfg: &Config) -> std::result::Result<Result, crate::Error> {
         [nw, nw, nh]
     };
     let grid = Grid::new(cfg.dim, n, cfg.cell, [0.0; 3]);
+    crate::memory::check("--cell", &grid, false)?;
     let wall = [Side::SlipWall, Side::SlipWall];
     // sound speed: ten times the gravity-wave speed sqrt(g h)
     let c = 10.0 * (9.81 * cfg.depth).sqrt();

@@ -138,6 +138,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             "--write-ct writes the CT stack of a synthetic specimen: it needs --mix".into(),
         ));
     }
+    let _lock = roadgrip_state::lock::OutputLock::acquire(&args.out, "pave-surface")?;
     let started = Instant::now();
     let surface = if let Some(name) = &args.mix {
         let (mix, context, bytes) = MixSpec::load(name)?;

@@ -229,6 +229,16 @@ pub fn read_stack(
         }
     });
     fill_small_holes(&mut s, min_hole);
+    if s.phase.iter().all(|&p| p == Phase::Void as u8) {
+        return Err(StateError::invalid(
+            dir.display().to_string(),
+            "slices",
+            format!(
+                "every voxel is void at the thresholds {t1},{t2} (grey below {t1}): there is no pavement in this stack; check --thresholds against the grey levels of the scan"
+            ),
+        )
+        .into());
+    }
     Ok(s)
 }
 
@@ -395,5 +405,19 @@ mod tests {
         assert_eq!(s.phase[12 * 6 + 2], Phase::Mastic as u8);
         assert_eq!(s.phase[0], Phase::Mastic as u8);
         assert_eq!(s.phase[6 * 6 + 3], Phase::Void as u8);
+    }
+
+    #[test]
+    fn test_all_void_ct_stack_is_refused() {
+        let dir = std::env::temp_dir().join(format!("roadgrip-ct-void-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for k in 0..3 {
+            let mut pgm = b"P5\n4 4\n255\n".to_vec();
+            pgm.extend([10u8; 16]);
+            std::fs::write(dir.join(format!("slice_{k:04}.pgm")), pgm).unwrap();
+        }
+        let e = read_stack(&dir, 1e-4, (70, 155), 4).err().expect("refused").to_string();
+        assert!(e.contains("void") && e.contains("--thresholds"), "{e}");
+        std::fs::remove_dir_all(dir).unwrap();
     }
 }

@@ -17,6 +17,7 @@ use std::path::Path;
 
 /// Mass composition of the mix, % of the total mix mass (thesis Table 3.4 / 7.1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Composition {
     pub agg_4_10_pct: f64,
     pub agg_2_6p3_pct: f64,
@@ -27,6 +28,7 @@ pub struct Composition {
 
 /// Settings of the synthetic surface generator (see `deposit` and `specimen`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct GeneratorSettings {
     /// Compacted layer thickness the aggregate volume is drawn for, mm.
     pub layer_thickness_mm: f64,
@@ -53,6 +55,7 @@ pub struct GeneratorSettings {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct MixSpec {
     pub name: String,
     pub description: String,
@@ -130,14 +133,24 @@ impl MixSpec {
         ))
     }
 
+    /// Whether `name_or_path` is a mix [`MixSpec::load`] reads (a preset or a valid
+    /// specification file); otherwise what is wrong (for checking a scenario before it runs).
+    pub fn known(name_or_path: &str) -> Result<(), String> {
+        if PRESETS.iter().any(|(n, _)| n.eq_ignore_ascii_case(name_or_path)) {
+            return Ok(());
+        }
+        if Path::new(name_or_path).extension().is_some_and(|e| e == "ron") {
+            return Self::load(name_or_path).map(|_| ()).map_err(|e| e.to_string());
+        }
+        Err(format!(
+            "is not a known mix ({}) nor a mix specification file (.ron)",
+            PRESETS.iter().map(|p| p.0).collect::<Vec<_>>().join(", ")
+        ))
+    }
+
     /// Parse and validate RON text; `context` names the file in errors.
     pub fn parse(context: &str, text: &str) -> Result<Self, StateError> {
-        let spec: MixSpec = ron::from_str(text).map_err(|e| StateError::Parse {
-            path: context.into(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
+        let spec: MixSpec = roadgrip_state::parse_ron(Path::new(context), text)?;
         spec.validate(context)?;
         Ok(spec)
     }
@@ -417,5 +430,25 @@ mod tests {
         let text = sma_text().replace("[100, 90, 47,", "[98, 90, 47,");
         let e = MixSpec::parse("bad.ron", &text).unwrap_err().to_string();
         assert!(e.contains("passing_pct[0]") && e.contains("100 %"), "{e}");
+    }
+
+    #[test]
+    fn test_mix_with_an_unknown_field_is_refused_naming_it() {
+        let text = sma_text().replace("binder_pct: 6.4", "binder_pct: 6.4, bindr_pct: 6.4");
+        let e = MixSpec::parse("my_mix.ron", &text).unwrap_err().to_string();
+        assert!(e.contains("my_mix.ron") && e.contains("bindr_pct"), "{e}");
+    }
+
+    #[test]
+    fn test_mix_with_a_byte_order_mark_is_read() {
+        let text = format!("\u{feff}{}", sma_text());
+        assert!(MixSpec::parse("bom.ron", &text).is_ok());
+    }
+
+    #[test]
+    fn test_scenario_check_of_mix_names_the_known_ones() {
+        assert!(MixSpec::known("sma").is_ok());
+        let e = MixSpec::known("SMAX").unwrap_err();
+        assert!(e.contains("AC-10"), "{e}");
     }
 }

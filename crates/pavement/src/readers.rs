@@ -6,11 +6,28 @@
 //! - ASCII XYZ (`.xyz`): three columns x, y, z on a regular grid, in any order.
 //! - Profile: two columns x, z, equally spaced; an optional header row.
 //!
-//! Lines starting with `#` are comments. A non-numeric value, a ragged row or an irregular
-//! spacing is refused with the file and line.
+//! Lines starting with `#` are comments. Decimal commas (European exports: `0,25;1,5` or
+//! `0,25 1,5`) are read as decimal marks. A non-numeric or non-finite value, a ragged row, an
+//! irregular spacing or a height beyond [`MAX_HEIGHT_MM`] is refused with the file and line.
 
 use roadgrip_state::StateError;
 use std::path::Path;
+
+/// Largest height magnitude a pavement file may hold, mm: texture is millimetres deep, and a
+/// scan's offset from its datum stays well under a metre.
+pub const MAX_HEIGHT_MM: f64 = 1000.0;
+
+/// Refuse a height beyond [`MAX_HEIGHT_MM`], naming the line.
+fn check_height(path: &Path, line: usize, z_mm: f64) -> Result<(), StateError> {
+    if z_mm.abs() > MAX_HEIGHT_MM {
+        return Err(invalid(
+            path,
+            &format!("line {line}"),
+            format!("holds the height {z_mm:e} mm; heights must lie within +-{MAX_HEIGHT_MM} mm (the file's lengths are mm)"),
+        ));
+    }
+    Ok(())
+}
 
 /// A height field read from a file: nx x ny heights (m), row-major x fastest.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,41 +47,96 @@ fn read(path: &Path) -> Result<String, StateError> {
     })
 }
 
-fn fields(line: &str) -> impl Iterator<Item = &str> {
-    line.split(|c: char| c == ',' || c == ';' || c.is_whitespace())
-        .filter(|s| !s.is_empty())
+/// How the numbers of a file are written.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Separators {
+    /// Commas, semicolons, tabs or blanks separate; `.` is the decimal point.
+    Point,
+    /// A European export: semicolons (or blanks) separate and `,` is the decimal point.
+    Comma,
 }
 
-/// Numeric rows of a text file: (line number, values); `allow_header` lets the first data line
-/// be non-numeric (a header), skipped.
+/// Whether the data lines use decimal commas: any `;` (spreadsheets in locales with a decimal
+/// comma separate by `;`), or blank-separated cells each written `digits,digits` (`0,25 1,5`).
+fn separators(data: &[&str]) -> Separators {
+    let decimal_comma_cell = |t: &str| {
+        let t = t.strip_prefix(['-', '+']).unwrap_or(t);
+        let mut parts = t.split(',');
+        let digits = |p: Option<&str>| {
+            p.is_some_and(|p| !p.is_empty() && p.bytes().all(|b| b.is_ascii_digit()))
+        };
+        digits(parts.next()) && digits(parts.next()) && parts.next().is_none()
+    };
+    let blank_separated_commas = |l: &&str| {
+        let cells: Vec<&str> = l.split_whitespace().collect();
+        cells.len() >= 2 && cells.iter().all(|c| decimal_comma_cell(c))
+    };
+    if data.iter().any(|l| l.contains(';')) || data.iter().any(blank_separated_commas) {
+        Separators::Comma
+    } else {
+        Separators::Point
+    }
+}
+
+/// The numbers of one line, parsed under `sep`.
+fn parse_line(line: &str, sep: Separators) -> Result<Vec<f64>, std::num::ParseFloatError> {
+    match sep {
+        Separators::Point => line
+            .split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|s| !s.is_empty())
+            .map(str::parse::<f64>)
+            .collect(),
+        Separators::Comma => line
+            .split(|c: char| c == ';' || c.is_whitespace())
+            .filter(|s| !s.is_empty())
+            .map(|s| s.replace(',', ".").parse::<f64>())
+            .collect(),
+    }
+}
+
+/// Numeric rows of a text file: (line number, values), with `.` or `,` as the decimal mark
+/// ([`separators`]). With `allow_header` the first data line may be a header, but only one in
+/// which no cell is a number (`x_mm,z_mm`): a first row holding numbers and a `NaN` is data,
+/// and refused like any other non-finite value.
 fn numeric_rows(
     path: &Path,
     text: &str,
     allow_header: bool,
 ) -> Result<Vec<(usize, Vec<f64>)>, StateError> {
-    let mut rows = Vec::new();
-    let mut first = true;
-    for (n, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let vals: Result<Vec<f64>, _> = fields(line).map(str::parse::<f64>).collect();
-        match vals {
-            Ok(v) if v.iter().all(|x| x.is_finite()) => rows.push((n + 1, v)),
-            _ if first && allow_header => {}
+    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+    let lines: Vec<(usize, &str)> = text
+        .lines()
+        .enumerate()
+        .map(|(n, l)| (n + 1, l.trim()))
+        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .collect();
+    let is_header = |l: &str| {
+        l.split(|c: char| c == ',' || c == ';' || c.is_whitespace())
+            .filter(|s| !s.is_empty())
+            .all(|s| s.parse::<f64>().is_err())
+    };
+    let skip = usize::from(allow_header && lines.first().is_some_and(|(_, l)| is_header(l)));
+    let data = &lines[skip..];
+    let sep = separators(&data.iter().map(|(_, l)| *l).collect::<Vec<_>>());
+    let mut rows = Vec::with_capacity(data.len());
+    for &(n, line) in data {
+        match parse_line(line, sep) {
+            Ok(v) if v.iter().all(|x| x.is_finite()) => rows.push((n, v)),
             _ => {
                 return Err(StateError::Parse {
                     path: path.to_path_buf(),
-                    line: n + 1,
+                    line: n,
                     column: 1,
                     message: format!(
-                        "expected finite numbers separated by commas or blanks, found \"{line}\""
+                        "expected finite numbers separated by {}, found \"{line}\"",
+                        match sep {
+                            Separators::Point => "commas, semicolons or blanks",
+                            Separators::Comma => "semicolons or blanks (decimal commas)",
+                        }
                     ),
                 })
             }
         }
-        first = false;
     }
     Ok(rows)
 }
@@ -93,6 +165,9 @@ pub fn read_csv_grid(path: &Path, dx_m: f64) -> Result<Grid, StateError> {
                 &format!("line {line}"),
                 format!("has {} heights, expected {nx} like the first row", r.len()),
             ));
+        }
+        for &z in r {
+            check_height(path, *line, z)?;
         }
         heights_m.extend(r.iter().map(|z| z * 1e-3));
     }
@@ -167,6 +242,7 @@ pub fn read_xyz(path: &Path) -> Result<Grid, StateError> {
                 format!("repeats the point x = {}, y = {}", r[0], r[1]),
             ));
         }
+        check_height(path, *line, r[2])?;
         heights_m[j * nx + i] = r[2] * 1e-3;
     }
     if let Some(k) = heights_m.iter().position(|h| h.is_nan()) {
@@ -218,6 +294,9 @@ pub fn read_profile(path: &Path) -> Result<Grid, StateError> {
                 format!("x steps by {step} mm, expected equal spacing of {dx} mm"),
             ));
         }
+    }
+    for (line, r) in &rows {
+        check_height(path, *line, r[1])?;
     }
     Ok(Grid {
         nx: n,
@@ -290,5 +369,38 @@ mod tests {
         let p = tmp("t.xyz", "0 0 1\n0.1 0 2\n0.2 0 3\n0 0.2 4\n0.1 0.2 5\n");
         let e = read_xyz(&p).unwrap_err().to_string();
         assert!(e.contains("misses"), "{e}");
+    }
+
+    #[test]
+    fn test_heightmap_with_decimal_commas_is_read_as_decimals() {
+        let p = tmp("eu.csv", "0,5;1,25;2\n-0,5;3,0;4,75\n");
+        let g = read_csv_grid(&p, 1e-4).unwrap();
+        assert_eq!((g.nx, g.ny), (3, 2));
+        assert!((g.heights_m[1] - 1.25e-3).abs() < 1e-15 && (g.heights_m[5] - 4.75e-3).abs() < 1e-15);
+        let p = tmp("eu_blank.csv", "0,5 1,25 2,0\n-0,5 3,0 4,75\n");
+        let g = read_csv_grid(&p, 1e-4).unwrap();
+        assert_eq!((g.nx, g.ny), (3, 2));
+        assert!((g.heights_m[3] + 0.5e-3).abs() < 1e-15);
+        let p = tmp("eu.xyz", "0;0;1,5\n0,1;0;2\n0;0,1;3\n0,1;0,1;4\n");
+        let g = read_xyz(&p).unwrap();
+        assert!((g.dx_m - 1e-4).abs() < 1e-12 && (g.heights_m[0] - 1.5e-3).abs() < 1e-15);
+    }
+
+    #[test]
+    fn test_heightmap_first_row_with_nan_is_an_error_not_a_header() {
+        let p = tmp("nan.csv", "1,NaN,3\n4,5,6\n7,8,9\n");
+        let e = read_csv_grid(&p, 1e-4).unwrap_err().to_string();
+        assert!(e.contains(":1:") && e.contains("NaN"), "{e}");
+        let p = tmp("hdr.csv", "x,y,z\n1,2,3\n4,5,6\n");
+        assert_eq!(read_csv_grid(&p, 1e-4).unwrap().ny, 2, "a word header is skipped");
+    }
+
+    #[test]
+    fn test_heightmap_with_height_1e300_is_refused() {
+        let p = tmp("huge.csv", "1,2,3\n4,1e300,6\n");
+        let e = read_csv_grid(&p, 1e-4).unwrap_err().to_string();
+        assert!(e.contains("line 2") && e.contains("1e300"), "{e}");
+        let p = tmp("huge_p.csv", "0 0\n1 1e300\n2 0\n");
+        assert!(read_profile(&p).is_err());
     }
 }

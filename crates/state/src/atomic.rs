@@ -1,11 +1,30 @@
 //! Atomic file writes: write `NAME.tmp-PID` beside the target, flush it to disk and rename it
 //! over the target. A run interrupted at any moment leaves either the old file or the new one,
-//! never half of one.
+//! never half of one; the temporary files of writes in progress are registered, so that a run
+//! stopped at once by a second interrupt removes them ([`abandon_pending_writes`]).
 
 use crate::StateError;
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::{Mutex, MutexGuard};
+
+/// Temporary files being written now.
+static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn pending() -> MutexGuard<'static, Vec<PathBuf>> {
+    PENDING.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// Remove the temporary file of every write in progress and keep the registry locked, so no
+/// new one starts; called on the way out of the process (it never returns the lock).
+pub(crate) fn abandon_pending_writes() {
+    let guard = pending();
+    for tmp in guard.iter() {
+        let _ = fs::remove_file(tmp);
+    }
+    std::mem::forget(guard);
+}
 
 /// Write `bytes` to `path` atomically, creating the parent directory if it is missing.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StateError> {
@@ -21,15 +40,21 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StateError> {
         fs::create_dir_all(dir).map_err(io("create the directory", dir))?;
     }
     let tmp = temporary_name(path);
-    let result = (|| {
-        let mut f = fs::File::create(&tmp).map_err(io("create", &tmp))?;
+    let file = {
+        // Registered and created under the lock: the exit path sees every file it must remove.
+        let mut list = pending();
+        list.push(tmp.clone());
+        fs::File::create(&tmp).map_err(io("create", &tmp))
+    };
+    let result = file.and_then(|mut f| {
         f.write_all(bytes).map_err(io("write", &tmp))?;
         f.sync_all().map_err(io("flush", &tmp))?;
         fs::rename(&tmp, path).map_err(io("rename into place", path))
-    })();
+    });
     if result.is_err() {
         let _ = fs::remove_file(&tmp);
     }
+    pending().retain(|p| p != &tmp);
     result
 }
 

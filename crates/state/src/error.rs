@@ -41,6 +41,18 @@ pub enum StateError {
         schema: &'static str,
         message: String,
     },
+    #[error("{path}: written by {program}, whose run {outcome}; a stage takes only the files of completed runs as inputs (run {program} again)")]
+    NotCompleted {
+        path: PathBuf,
+        program: String,
+        outcome: String,
+    },
+    #[error("{dir}: another run is writing there (lock {lock} held by process {holder}); wait for it or choose another --out")]
+    Locked {
+        dir: PathBuf,
+        lock: PathBuf,
+        holder: String,
+    },
     #[error("{context}: field `{field}` {problem}")]
     Invalid {
         context: String,

@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 /// Footprint figures at one wheel load.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LoadPoint {
     pub load_n: f64,
     pub deflection_m: f64,
@@ -28,6 +29,7 @@ pub struct LoadPoint {
 
 /// Contact pressure at one tread node.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct NodePressure {
     pub node: u32,
     /// Deformed position, m.
@@ -38,6 +40,7 @@ pub struct NodePressure {
 /// The contact pressure print on a raster of the road plane (x fastest), Pa; 0 outside the
 /// contact patch.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct PressureImage {
     pub nx: usize,
     pub ny: usize,
@@ -49,6 +52,7 @@ pub struct PressureImage {
 
 /// The static footprint document (last load of the list; `load_deflection` holds all).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Footprint {
     pub tire: String,
     pub inflation_pa: f64,
@@ -77,6 +81,9 @@ pub struct Footprint {
 impl StateKind for Footprint {
     const SCHEMA: &'static str = "roadgrip.footprint";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Footprint {

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 /// Where the source values came from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum SourceOrigin {
     /// Prescribed per-region rates (W/m^3), for studies before the dissipation stage exists.
     Prescribed {
@@ -29,6 +30,7 @@ impl SourceOrigin {
 
 /// A heat flux into the body on one element face (cell index, Abaqus face number 1-based).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FaceFlux {
     pub cell: u32,
     pub face: u8,
@@ -36,6 +38,7 @@ pub struct FaceFlux {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct HeatSource {
     /// Name of the tire mesh the cells refer to.
     pub mesh_name: String,
@@ -53,6 +56,29 @@ pub struct HeatSource {
 impl StateKind for HeatSource {
     const SCHEMA: &'static str = "roadgrip.heat-source";
     const VERSION: u32 = 1;
+    /// Finite rates and totals (the fit to a mesh is [`HeatSource::validate`], which needs it).
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        for (field, v) in [
+            ("total_volumetric_w", self.total_volumetric_w),
+            ("total_surface_w", self.total_surface_w),
+        ] {
+            if !v.is_finite() {
+                return Err(StateError::invalid(
+                    context,
+                    field,
+                    "must be a finite power in W",
+                ));
+            }
+        }
+        if let Some(i) = self.volumetric_w_m3.iter().position(|q| !q.is_finite()) {
+            return Err(StateError::invalid(
+                context,
+                format!("volumetric_w_m3[{i}]"),
+                "must be a finite rate in W/m^3",
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl HeatSource {

@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 /// One empirical hydroplaning model evaluated at the run's inputs.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct EmpiricalSpeed {
     /// Model name (`nasa_rolling`, `gallaway_1979`, ...).
     pub model: String,
@@ -21,6 +22,7 @@ pub struct EmpiricalSpeed {
 
 /// One water speed of a rolling-tire (or moving-body) water-film simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SpeedPoint {
     /// Water (and pavement) speed relative to the axle, m/s.
     pub speed_m_s: f64,
@@ -36,6 +38,7 @@ pub struct SpeedPoint {
 
 /// How a solver run ended and its conservation checks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct SolverRecord {
     /// Case name (`dambreak`, `still-water`, `rigid-tire`).
     pub case: String,
@@ -55,6 +58,7 @@ pub struct SolverRecord {
 
 /// The `hydro` state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct Hydro {
     /// Tire inflation pressure the empirical models were evaluated at, Pa.
     pub inflation_pa: f64,
@@ -77,6 +81,9 @@ pub struct Hydro {
 impl StateKind for Hydro {
     const SCHEMA: &'static str = "roadgrip.hydro";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Hydro {

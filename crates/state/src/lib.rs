@@ -14,7 +14,9 @@ pub mod footprint;
 pub mod heat_source;
 pub mod hydro;
 pub mod interrupt;
+pub mod lock;
 pub mod material;
+pub mod memory;
 pub mod operating;
 pub mod provenance;
 pub mod run;
@@ -28,6 +30,6 @@ pub mod tire_mesh;
 pub mod trisurface;
 pub mod units;
 
-pub use document::{read_document, write_document, Document, StateKind};
+pub use document::{parse_ron, read_document, read_record, write_document, Document, StateKind};
 pub use error::StateError;
 pub use provenance::{InputFile, Provenance, RunOutcome};

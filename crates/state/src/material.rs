@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 /// One Maxwell branch: modulus g_k (Pa) and relaxation time tau_k (s).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct PronyTerm {
     pub g_pa: f64,
     pub tau_s: f64,
@@ -23,6 +24,7 @@ pub struct PronyTerm {
 
 /// Williams-Landel-Ferry shift: log10 aT = -c1 (T - T_ref) / (c2 + T - T_ref).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Wlf {
     pub c1: f64,
     /// K (a temperature difference, so also degrees Celsius)
@@ -48,6 +50,7 @@ impl Wlf {
 
 /// How well the model fits the data it came from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct FitReport {
     /// "nnls" or "staged"
     pub method: String,
@@ -74,6 +77,7 @@ pub struct FitReport {
 
 /// Where each default constant came from.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Sourced {
     pub value: f64,
     pub source: String,
@@ -81,6 +85,7 @@ pub struct Sourced {
 
 /// The viscoelastic tread rubber.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Material {
     pub name: String,
     /// Long-term (equilibrium) shear modulus, Pa.
@@ -100,6 +105,9 @@ pub struct Material {
 impl StateKind for Material {
     const SCHEMA: &'static str = "roadgrip.material";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Material {

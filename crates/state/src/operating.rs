@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 pub const CONTAINED_AIR_RISE_K: f64 = 15.0;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Operating {
     /// Vertical wheel load, N.
     pub load_n: f64,
@@ -31,6 +32,9 @@ pub struct Operating {
 impl StateKind for Operating {
     const SCHEMA: &'static str = "roadgrip.operating";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Operating {
@@ -40,42 +44,91 @@ impl Operating {
             .unwrap_or(self.ambient_c + CONTAINED_AIR_RISE_K)
     }
 
-    /// Refuse a physically impossible condition before any work starts.
+    /// Refuse a physically impossible condition before any work starts. The accepted ranges
+    /// ([`LIMITS`]) hold every road vehicle from a scooter to a loaded aircraft tire; a value
+    /// outside them is a typing error (a pressure given in Pa where kPa was meant), not a case.
     pub fn validate(&self, context: &str) -> Result<(), StateError> {
-        let bad = |field: &str, problem: &str| Err(StateError::invalid(context, field, problem));
-        if !(self.load_n > 0.0 && self.load_n.is_finite()) {
-            return bad("load_n", "must be a wheel load > 0 N");
+        let bad = |field: &str, problem: String| Err(StateError::invalid(context, field, problem));
+        for (field, value, (lo, hi), unit, hint) in [
+            ("load_n", self.load_n, LIMITS.load_n, "N", ""),
+            ("speed_m_s", self.speed_m_s, LIMITS.speed_m_s, "m/s", ""),
+        ] {
+            if !(value >= lo && value <= hi) {
+                return bad(
+                    field,
+                    format!("is {value} {unit}; expected {lo} to {hi} {unit}{hint}"),
+                );
+            }
         }
-        if !(self.inflation_pa > 0.0 && self.inflation_pa.is_finite()) {
-            return bad("inflation_pa", "must be an inflation pressure > 0 Pa");
-        }
-        if !(self.speed_m_s >= 0.0 && self.speed_m_s.is_finite()) {
-            return bad("speed_m_s", "must be a speed >= 0 m/s");
+        check_inflation_pa("inflation_pa", self.inflation_pa)
+            .map_err(|problem| StateError::invalid(context, "inflation_pa", problem))?;
+        if self.load_n == 0.0 {
+            return bad("load_n", "must be a wheel load > 0 N".into());
         }
         if !(0.0..=1.0).contains(&self.slip_ratio) {
             return bad(
                 "slip_ratio",
-                "must lie in [0, 1] (0 free rolling, 1 locked wheel)",
+                "must lie in [0, 1] (0 free rolling, 1 locked wheel)".into(),
             );
         }
         if !(self.slip_angle_deg.is_finite() && self.slip_angle_deg.abs() < 90.0) {
-            return bad("slip_angle_deg", "must lie in (-90, 90) degrees");
+            return bad("slip_angle_deg", "must lie in (-90, 90) degrees".into());
         }
+        let (_, t_max) = LIMITS.temperature_c;
         for (field, t) in [
             ("ambient_c", self.ambient_c),
             ("pavement_c", self.pavement_c),
             ("contained_air_c", self.contained_air()),
         ] {
-            if !(t > -273.15 && t.is_finite()) {
+            if !(t > -273.15 && t <= t_max) {
                 return bad(
                     field,
-                    "must be a temperature above absolute zero (-273.15 C)",
+                    format!("is {t} C; expected a temperature above absolute zero (-273.15 C) and at most {t_max} C"),
                 );
             }
         }
         Ok(())
     }
 }
+
+/// Check a gauge inflation pressure against [`LIMITS`]; `Err` says what was expected, with the
+/// hint that a bare number is Pa (`field` names where it came from, for the hint's wording).
+pub fn check_inflation_pa(field: &str, p: f64) -> Result<(), String> {
+    let (lo, hi) = LIMITS.inflation_pa;
+    if p >= lo && p <= hi {
+        return Ok(());
+    }
+    let hint = if p > 0.0 && p < lo && field.starts_with("--") {
+        format!(" (a bare number is Pa: did you mean {field} {p}kPa?)")
+    } else {
+        " (gauge pressure in Pa: 200 kPa is 200000)".to_string()
+    };
+    Err(format!(
+        "is {p} Pa; expected an inflation pressure of {lo} to {hi} Pa{hint}"
+    ))
+}
+
+/// Physical ranges of an operating condition, inclusive (SI; temperatures degC).
+pub struct Limits {
+    /// Wheel load, N: up to 500 kN (a loaded wide-body aircraft main-gear tire carries ~250 kN).
+    pub load_n: (f64, f64),
+    /// Gauge inflation, Pa: 10 kPa (a nearly flat tire) to 2 MPa (aircraft tires run ~1.5 MPa;
+    /// passenger cars 150-350 kPa, trucks up to 900 kPa).
+    pub inflation_pa: (f64, f64),
+    /// Speed, m/s: 0 to 150 m/s (540 km/h).
+    pub speed_m_s: (f64, f64),
+    /// Temperatures of air, pavement and contained air, degC: above absolute zero, at most
+    /// 300 C (tread rubber decomposes well below that).
+    pub temperature_c: (f64, f64),
+}
+
+/// The ranges [`Operating::validate`] accepts.
+pub const LIMITS: Limits = Limits {
+    load_n: (0.0, 500e3),
+    inflation_pa: (10e3, 2e6),
+    speed_m_s: (0.0, 150.0),
+    temperature_c: (-273.15, 300.0),
+};
 
 #[cfg(test)]
 mod tests {
@@ -119,5 +172,15 @@ mod tests {
             .to_string()
             .contains("pavement_c"));
         assert!(default_case().validate("s").is_ok());
+    }
+
+    #[test]
+    fn test_inflation_of_1e30_or_200_pa_is_refused_with_the_range() {
+        for p in [1e30, 200.0, f64::NAN] {
+            let mut o = default_case();
+            o.inflation_pa = p;
+            let e = o.validate("s.ron").unwrap_err().to_string();
+            assert!(e.contains("inflation_pa") && e.contains("2000000"), "{e}");
+        }
     }
 }

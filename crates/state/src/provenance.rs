@@ -9,6 +9,7 @@ use std::time::{Instant, SystemTime, UNIX_EPOCH};
 
 /// How a run ended. Every state file says so, also the one a failed run leaves behind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum RunOutcome {
     /// The run finished and its results are valid.
     Completed,
@@ -20,6 +21,7 @@ pub enum RunOutcome {
 
 /// One input file of a run and its SHA-256 digest (hex).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct InputFile {
     pub path: String,
     pub sha256: String,
@@ -49,6 +51,7 @@ impl InputFile {
 
 /// Who made a state file, from what, and how the run ended.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Provenance {
     pub program: String,
     pub program_version: String,

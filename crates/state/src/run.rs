@@ -3,10 +3,11 @@
 //! an interrupted or failed run still says how far it got.
 
 use crate::operating::Operating;
-use crate::{RunOutcome, StateKind};
+use crate::{RunOutcome, StateError, StateKind};
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct StageRecord {
     /// Stage name (`prony-fit`, `tire-mesh`, ...).
     pub stage: String,
@@ -17,6 +18,7 @@ pub struct StageRecord {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RunRecord {
     pub scenario: String,
     pub operating: Operating,
@@ -28,4 +30,7 @@ pub struct RunRecord {
 impl StateKind for RunRecord {
     const SCHEMA: &'static str = "roadgrip.run";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.operating.validate(&format!("{context}: operating"))
+    }
 }

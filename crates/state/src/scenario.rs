@@ -2,12 +2,14 @@
 //! condition. Paths inside a scenario are relative to the scenario file. Fields a stage adds
 //! later are optional, so older scenarios keep working.
 
+use crate::document::parse_ron;
 use crate::operating::Operating;
 use crate::StateError;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Scenario {
     pub name: String,
     /// Rheometer isotherms (CSV); `None` is the embedded synthetic DSR set of the PIARC tread.
@@ -50,23 +52,24 @@ fn default_seed() -> u64 {
 impl Scenario {
     /// Parse a scenario; `path` names it in errors and anchors relative paths.
     pub fn parse(path: &Path, text: &str) -> Result<Self, StateError> {
-        let mut s: Scenario = ron::from_str(text).map_err(|e| StateError::Parse {
-            path: path.to_path_buf(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
+        let mut s: Scenario = parse_ron(path, text)?;
         let base = path.parent().unwrap_or(Path::new(""));
         if let Some(r) = &s.rheology {
             if r.is_relative() {
                 s.rheology = Some(base.join(r));
             }
         }
+        if s.tire.ends_with(".ron") && Path::new(&s.tire).is_relative() {
+            s.tire = base.join(&s.tire).display().to_string();
+        }
         s.validate(&path.display().to_string())?;
         Ok(s)
     }
 
+    /// Check every field on its own: the name (used as a directory name), the modulus kind,
+    /// the reference temperature and the operating condition ([`Operating::validate`]).
     pub fn validate(&self, context: &str) -> Result<(), StateError> {
+        check_name(context, &self.name)?;
         if self.modulus != "shear" && self.modulus != "tensile" {
             return Err(StateError::invalid(
                 context,
@@ -83,6 +86,47 @@ impl Scenario {
         }
         self.operating.validate(&format!("{context}: operating"))
     }
+
+    /// Check what the scenario refers to before the first stage runs, so that a misspelt tire or
+    /// mix is refused at once and named as the scenario's field: the rheology file must exist,
+    /// and `tire` and `mix` must be known to `tire_known` and `mix_known` (the stage crates that
+    /// hold the presets; each returns what is wrong).
+    pub fn check_references(
+        &self,
+        context: &str,
+        tire_known: impl Fn(&str) -> Result<(), String>,
+        mix_known: impl Fn(&str) -> Result<(), String>,
+    ) -> Result<(), StateError> {
+        if let Some(r) = self.rheology.as_ref().filter(|r| !r.is_file()) {
+            return Err(StateError::invalid(
+                context,
+                "rheology",
+                format!("names {}, which is not a file", r.display()),
+            ));
+        }
+        tire_known(&self.tire).map_err(|problem| {
+            StateError::invalid(context, "tire", format!("\"{}\": {problem}", self.tire))
+        })?;
+        mix_known(&self.mix).map_err(|problem| {
+            StateError::invalid(context, "mix", format!("\"{}\": {problem}", self.mix))
+        })
+    }
+}
+
+/// A scenario's name becomes a directory name (`runs/<name>-<time>`): letters, digits, `-`, `_`
+/// and `.`, not starting with `.`, so that no name reaches outside the runs directory.
+fn check_name(context: &str, name: &str) -> Result<(), StateError> {
+    let allowed = |c: char| c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.');
+    if name.is_empty() || name.starts_with('.') || !name.chars().all(allowed) {
+        return Err(StateError::invalid(
+            context,
+            "name",
+            format!(
+                "is \"{name}\"; a scenario name is used as a directory name, so it takes letters, digits, '-', '_' and '.' (not first), and no path separators or \"..\""
+            ),
+        ));
+    }
+    Ok(())
 }
 
 #[cfg(test)]
@@ -107,5 +151,78 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("s.ron") && e.contains("load_n"), "{e}");
+    }
+
+    const OPERATING: &str = "operating: (load_n: 4000, inflation_pa: 200000, speed_m_s: 19.4, slip_ratio: 0.2, ambient_c: 20, pavement_c: 25)";
+
+    #[test]
+    fn test_scenario_with_misspelt_field_is_refused_naming_it() {
+        for (field, text) in [
+            ("rheology_file", format!(r#"(name: "x", rheology_file: Some("my_dsr.csv"), {OPERATING})"#)),
+            ("tyre", format!(r#"(name: "x", tyre: "astm-e524", {OPERATING})"#)),
+            (
+                "contained_air_C",
+                format!(r#"(name: "x", {})"#, OPERATING.replace("pavement_c: 25", "pavement_c: 25, contained_air_C: Some(40)")),
+            ),
+        ] {
+            let e = Scenario::parse(Path::new("s.ron"), &text)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("s.ron") && e.contains(field), "{field}: {e}");
+        }
+    }
+
+    #[test]
+    fn test_scenario_with_a_byte_order_mark_is_read() {
+        let text = format!("\u{feff}(name: \"x\", {OPERATING})");
+        assert_eq!(Scenario::parse(Path::new("s.ron"), &text).unwrap().name, "x");
+    }
+
+    #[test]
+    fn test_scenario_name_with_a_path_is_refused_naming_the_field() {
+        for name in ["../escaped", "/tmp/anywhere", "a/b", "..", "", "c:\\x"] {
+            let text = format!(r#"(name: "{}", {OPERATING})"#, name.replace('\\', "\\\\"));
+            let e = Scenario::parse(Path::new("s.ron"), &text)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains("s.ron") && e.contains("`name`"), "{name}: {e}");
+        }
+    }
+
+    #[test]
+    fn test_scenario_ambient_below_absolute_zero_names_the_file_field() {
+        let text = format!(r#"(name: "x", {})"#, OPERATING.replace("ambient_c: 20", "ambient_c: -300"));
+        let e = Scenario::parse(Path::new("s.ron"), &text)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("s.ron") && e.contains("ambient_c") && !e.contains("--"), "{e}");
+    }
+
+    #[test]
+    fn test_scenario_inflation_1e30_is_refused() {
+        let text = format!(r#"(name: "x", {})"#, OPERATING.replace("200000", "1e30"));
+        let e = Scenario::parse(Path::new("s.ron"), &text)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("inflation_pa"), "{e}");
+    }
+
+    #[test]
+    fn test_scenario_unknown_tire_or_mix_is_named_as_its_field() {
+        let s = Scenario::parse(Path::new("s.ron"), &format!(r#"(name: "x", tire: "piarc", mix: "SMAX", {OPERATING})"#)).unwrap();
+        let known = |list: &'static [&'static str]| move |n: &str| {
+            if list.contains(&n) { Ok(()) } else { Err(format!("is not one of {}", list.join(", "))) }
+        };
+        let e = s
+            .check_references("s.ron", known(&["piarc-165r15"]), known(&["SMA"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("s.ron") && e.contains("`tire`") && e.contains("piarc-165r15"), "{e}");
+        let e = s
+            .check_references("s.ron", known(&["piarc"]), known(&["SMA"]))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`mix`") && e.contains("SMAX"), "{e}");
+        assert!(s.check_references("s.ron", known(&["piarc"]), known(&["SMAX"])).is_ok());
     }
 }

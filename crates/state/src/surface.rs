@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 /// Texture metrics of the surface (ISO 13473-1 for MPD; ETD = 0.2 + 0.8 MPD in mm).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct TextureMetrics {
     /// Mean profile depth, m.
     pub mpd_m: f64,
@@ -33,6 +34,7 @@ pub struct TextureMetrics {
 /// column c are r in `column_start[c]..column_start[c + 1]`. Voids above a column's top are air
 /// and not stored.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct VoidMask {
     pub nz: usize,
     pub dz_m: f64,
@@ -73,6 +75,7 @@ impl VoidMask {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct Surface {
     /// Where the surface came from: `synthetic SMA seed 1`, `heightmap scan.csv`, `ct slices/`.
     pub source: String,
@@ -89,9 +92,16 @@ pub struct Surface {
     pub voids: Option<VoidMask>,
 }
 
+/// Largest height magnitude of a surface, m: texture is millimetres deep, and the offset of a
+/// scan from its datum stays well under a metre.
+pub const MAX_HEIGHT_M: f64 = 1.0;
+
 impl StateKind for Surface {
     const SCHEMA: &'static str = "roadgrip.surface";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Surface {
@@ -178,8 +188,18 @@ impl Surface {
                 ),
             ));
         }
-        if let Some(k) = self.heights_m.iter().position(|h| !h.is_finite()) {
-            return Err(bad(&format!("heights_m[{k}]"), "is not finite".into()));
+        if let Some(k) = self
+            .heights_m
+            .iter()
+            .position(|h| !(h.abs() <= MAX_HEIGHT_M))
+        {
+            return Err(bad(
+                &format!("heights_m[{k}]"),
+                format!(
+                    "is {} m; a pavement height must be finite and within +-{MAX_HEIGHT_M} m",
+                    self.heights_m[k]
+                ),
+            ));
         }
         if let Some(v) = &self.voids {
             if v.column_start.len() != self.nx * self.ny + 1 {
@@ -295,5 +315,19 @@ mod tests {
         s.heights_m.pop();
         let e = s.validate("s.ron").unwrap_err().to_string();
         assert!(e.contains("s.ron") && e.contains("heights_m"), "{e}");
+    }
+
+    #[test]
+    fn test_surface_with_height_1e300_is_refused() {
+        let s = Surface {
+            nx: 2,
+            ny: 1,
+            dx_m: 1e-3,
+            dy_m: 1e-3,
+            heights_m: vec![0.0, 1e300],
+            ..Default::default()
+        };
+        let e = s.validate("s.ron").unwrap_err().to_string();
+        assert!(e.contains("heights_m[1]") && e.contains("1 m"), "{e}");
     }
 }

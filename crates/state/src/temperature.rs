@@ -3,11 +3,12 @@
 //! histories of a transient run with the time to 95 % of the steady rise, the heat balance and
 //! the boundary conditions that were applied.
 
-use crate::StateKind;
+use crate::{StateError, StateKind};
 use serde::{Deserialize, Serialize};
 
 /// Which analysis produced the field.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum Analysis {
     Steady {
         newton_iterations: u32,
@@ -24,6 +25,7 @@ pub enum Analysis {
 
 /// Volume-weighted (2 pi r dA) average temperature of a named part of the section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RegionAverage {
     /// A mesh region (TREAD, SIDEWALL, ...) or a thesis probe (tread, shoulder, belt_edge,
     /// sidewall, bead).
@@ -36,6 +38,7 @@ pub struct RegionAverage {
 
 /// The hottest node.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Peak {
     pub temperature_c: f64,
     pub node: u32,
@@ -46,6 +49,7 @@ pub struct Peak {
 
 /// Averages over time: `time_s` and one column per part (degC).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct History {
     pub time_s: Vec<f64>,
     pub columns: Vec<(String, Vec<f64>)>,
@@ -54,6 +58,7 @@ pub struct History {
 /// Time for a part to reach 95 % of its steady temperature rise (None: not reached before
 /// the sources stopped or the run ended).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RiseTime {
     pub name: String,
     pub steady_c: f64,
@@ -62,6 +67,7 @@ pub struct RiseTime {
 
 /// Heat flowing out through one boundary set, W (a transient: at the end time).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct BoundaryFlow {
     pub set: String,
     pub outflow_w: f64,
@@ -69,6 +75,7 @@ pub struct BoundaryFlow {
 
 /// Sources in = boundary out (+ storage in a transient).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct HeatBalance {
     /// Heat generated, W (at the end time).
     pub sources_w: f64,
@@ -85,6 +92,7 @@ pub struct HeatBalance {
 
 /// Energy over a transient run, J: generated = left through the boundary + stored.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct EnergyBalance {
     pub generated_j: f64,
     pub boundary_out_j: f64,
@@ -99,6 +107,7 @@ pub struct EnergyBalance {
 
 /// One applied boundary condition.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct AppliedBoundary {
     pub set: String,
     /// Effective film coefficient, W/(m^2 K), and its sink temperature, degC.
@@ -112,6 +121,7 @@ pub struct AppliedBoundary {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Temperature {
     pub mesh_name: String,
     pub analysis: Analysis,
@@ -134,6 +144,22 @@ pub struct Temperature {
 impl StateKind for Temperature {
     const SCHEMA: &'static str = "roadgrip.temperature";
     const VERSION: u32 = 1;
+    /// Temperatures finite and above absolute zero.
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        for (field, values) in [
+            ("nodal_temperature_c", &self.nodal_temperature_c),
+            ("element_temperature_c", &self.element_temperature_c),
+        ] {
+            if let Some(i) = values.iter().position(|t| !(t.is_finite() && *t > -273.15)) {
+                return Err(StateError::invalid(
+                    context,
+                    format!("{field}[{i}]"),
+                    "must be a finite temperature above -273.15 C",
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 /// Outer dimensions and wall build-up of the cross-section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TireGeometry {
     /// Outside diameter of the new, mounted, uninflated tire.
     pub outer_diameter_m: f64,
@@ -51,6 +52,7 @@ pub struct TireGeometry {
 /// Circumferential grooves: straight, parallel to the tread arc, centred at `centres_m`
 /// (axial position z of each groove centre line).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct CircumferentialGrooves {
     pub centres_m: Vec<f64>,
     pub width_m: f64,
@@ -59,6 +61,7 @@ pub struct CircumferentialGrooves {
 /// Lateral grooves cut across the tread at `count` equal angular pitches, between
 /// |z| = `inner_z_m` and the tread edge on both sides.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct LateralGrooves {
     pub count: u32,
     /// Width along the circumference, measured on the tread surface.
@@ -68,6 +71,7 @@ pub struct LateralGrooves {
 
 /// Tread grooves. All grooves share one depth (new depth; wear lowers it).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct Grooves {
     /// Groove depth of the new tire, m.
     #[serde(default)]
@@ -80,6 +84,7 @@ pub struct Grooves {
 
 /// Where a rebar layer lies in the section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum RebarPlacement {
     /// Along the whole section from bead to bead, on the liner.
     Carcass,
@@ -91,6 +96,7 @@ pub enum RebarPlacement {
 
 /// A rebar layer and its place.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RebarSpec {
     pub layer: RebarLayer,
     pub placement: RebarPlacement,
@@ -99,6 +105,7 @@ pub struct RebarSpec {
 /// Rubber used when no `material` state is given: the long-term response (thesis Table 2.1
 /// g_inf; Table 3.1 Poisson's ratio and density).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RubberDefaults {
     pub shear_modulus_pa: f64,
     pub poisson: f64,
@@ -108,6 +115,7 @@ pub struct RubberDefaults {
 /// The material of a rubber component (region), by reference: the name of a `material` state
 /// (for example the output of `prony-fit`) or of the built-in default rubber.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Component {
     pub region: String,
     pub material: String,
@@ -115,6 +123,7 @@ pub struct Component {
 
 /// Mesh density of the cross-section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct MeshDensity {
     /// Target element length along the section contour.
     pub element_size_m: f64,
@@ -179,6 +188,7 @@ impl MeshDensity {
 
 /// A tire specification.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TireSpec {
     pub name: String,
     pub description: String,
@@ -208,6 +218,9 @@ pub struct TireSpec {
 impl StateKind for TireSpec {
     const SCHEMA: &'static str = "roadgrip.tire";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl TireSpec {

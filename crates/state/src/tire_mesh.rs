@@ -29,6 +29,7 @@ pub mod sets {
 
 /// A 2D cell of the cross-section.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum Cell2d {
     Quad([u32; 4]),
     Tri([u32; 3]),
@@ -36,6 +37,7 @@ pub enum Cell2d {
 
 /// A 3D cell of the revolved tire.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub enum Cell3d {
     Hex([u32; 8]),
     Wedge([u32; 6]),
@@ -43,6 +45,7 @@ pub enum Cell3d {
 
 /// Elastic fibre material of a rebar layer (steel cord, polyester, nylon).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RebarMaterial {
     pub name: String,
     pub youngs_modulus_pa: f64,
@@ -54,6 +57,7 @@ pub struct RebarMaterial {
 /// circumferential direction (0 = along the circumference, 90 = radial/meridional as in a
 /// radial carcass ply); thesis Table 3.1.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct RebarLayer {
     pub name: String,
     pub material: RebarMaterial,
@@ -64,6 +68,7 @@ pub struct RebarLayer {
 
 /// A named set of nodes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct NodeSet {
     pub name: String,
     pub nodes: Vec<u32>,
@@ -71,6 +76,7 @@ pub struct NodeSet {
 
 /// A named set of element faces (element index, local face number 1-based as Abaqus S1..S6).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct FaceSet {
     pub name: String,
     pub faces: Vec<(u32, u8)>,
@@ -78,6 +84,7 @@ pub struct FaceSet {
 
 /// The 2D axisymmetric cross-section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct Mesh2d {
     /// (r, z), m
     pub nodes: Vec<[f64; 2]>,
@@ -92,6 +99,7 @@ pub struct Mesh2d {
 
 /// The revolved 3D tire.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct Mesh3d {
     /// (x, y, z), m
     pub nodes: Vec<[f64; 3]>,
@@ -107,6 +115,7 @@ pub struct Mesh3d {
 
 /// The tire mesh document.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct TireMesh {
     pub name: String,
     /// Region names (TREAD, SIDEWALL, LINER, BEAD, APEX, ...), indexed by `cell_region`.
@@ -119,6 +128,9 @@ pub struct TireMesh {
 impl StateKind for TireMesh {
     const SCHEMA: &'static str = "roadgrip.tire-mesh";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Mesh2d {
@@ -160,10 +172,51 @@ impl TireMesh {
             .map(|i| i as u16)
     }
 
-    /// Check indices and sizes; `context` names the file.
+    /// Check node coordinates (finite), rebar constants (positive, Poisson's ratio in
+    /// (-1, 0.5)), indices and sizes; `context` names the file.
     pub fn validate(&self, context: &str) -> Result<(), StateError> {
         let m = &self.mesh2d;
         let n = m.nodes.len() as u32;
+        if let Some(i) = m.nodes.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+            return Err(StateError::invalid(
+                context,
+                format!("mesh2d.nodes[{i}]"),
+                format!("is {:?}; coordinates must be finite lengths in m", m.nodes[i]),
+            ));
+        }
+        if let Some(m3) = &self.mesh3d {
+            if let Some(i) = m3.nodes.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+                return Err(StateError::invalid(
+                    context,
+                    format!("mesh3d.nodes[{i}]"),
+                    format!("is {:?}; coordinates must be finite lengths in m", m3.nodes[i]),
+                ));
+            }
+        }
+        for l in &self.rebar {
+            let r = &l.material;
+            for (field, v) in [
+                ("area_m2", l.area_m2),
+                ("spacing_m", l.spacing_m),
+                ("material.youngs_modulus_pa", r.youngs_modulus_pa),
+                ("material.density_kg_m3", r.density_kg_m3),
+            ] {
+                if !(v > 0.0 && v.is_finite()) {
+                    return Err(StateError::invalid(
+                        context,
+                        format!("rebar[{}].{field}", l.name),
+                        format!("is {v}; must be finite and > 0"),
+                    ));
+                }
+            }
+            if !(r.poisson > -1.0 && r.poisson < 0.5) || !l.angle_deg.is_finite() {
+                return Err(StateError::invalid(
+                    context,
+                    format!("rebar[{}]", l.name),
+                    "needs a Poisson's ratio in (-1, 0.5) and a finite angle",
+                ));
+            }
+        }
         if m.cell_region.len() != m.cells.len() {
             return Err(StateError::invalid(
                 context,
@@ -214,5 +267,34 @@ impl TireMesh {
             }
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn square() -> TireMesh {
+        TireMesh {
+            name: "square".into(),
+            regions: vec!["TREAD".into()],
+            rebar: vec![],
+            mesh2d: Mesh2d {
+                nodes: vec![[0.3, 0.0], [0.31, 0.0], [0.31, 0.01], [0.3, 0.01]],
+                cells: vec![Cell2d::Quad([0, 1, 2, 3])],
+                cell_region: vec![0],
+                ..Default::default()
+            },
+            mesh3d: None,
+        }
+    }
+
+    #[test]
+    fn test_mesh_with_a_nan_node_is_refused_naming_it() {
+        assert!(square().validate("m.ron").is_ok());
+        let mut m = square();
+        m.mesh2d.nodes[2][1] = f64::NAN;
+        let e = m.validate("m.ron").unwrap_err().to_string();
+        assert!(e.contains("m.ron") && e.contains("mesh2d.nodes[2]"), "{e}");
     }
 }

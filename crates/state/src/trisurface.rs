@@ -6,6 +6,7 @@ use crate::StateError;
 use serde::{Deserialize, Serialize};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
 pub struct TriSurface {
     /// Node positions, m.
     pub nodes: Vec<[f64; 3]>,

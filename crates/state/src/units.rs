@@ -1,7 +1,9 @@
 //! Quantities with units at the edge of the program: `200kPa`, `4kN`, `70km/h`, `5mm`, `20C`.
 //! Everything inside roadgrip is SI; this module converts what people type. A bare number is
 //! taken as SI, except a temperature, which must name its unit (`20C` or `293.15K`): a bare
-//! `20` is too easily meant as Celsius.
+//! `20` is too easily meant as Celsius; and a length, which must name its unit too (`0.25mm`,
+//! `5mm`, `0.1461m`; a bare `0` is allowed): the lengths of tires and pavements are
+//! millimetres, so a bare `0.25` meant as mm would be read as 250 mm.
 
 use crate::StateError;
 
@@ -123,6 +125,12 @@ fn convert(text: &str, value: f64, unit: &str, dim: Dimension) -> Result<f64, St
         };
     }
     if unit.is_empty() {
+        if dim == Dimension::Length && value != 0.0 {
+            return Err(bad(format!(
+                "a length needs its unit: {value}m or {value}mm (a bare number would be {value} m = {} mm)",
+                value * 1e3
+            )));
+        }
         return Ok(value);
     }
     dim.units()
@@ -209,5 +217,20 @@ mod tests {
         assert!(parse_quantity("20", Dimension::TemperatureC).is_err());
         assert!(parse_quantity("abc", Dimension::Length).is_err());
         assert!(parse_quantity("", Dimension::Length).is_err());
+    }
+
+    #[test]
+    fn test_bare_length_is_refused_with_a_hint() {
+        let e = parse_quantity("0.25", Dimension::Length)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("0.25mm") && e.contains("250 mm"), "{e}");
+        let e = parse_list("100x80".replace('x', ",").as_str(), Dimension::Length)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("unit"), "{e}");
+        assert_eq!(parse_quantity("0", Dimension::Length).unwrap(), 0.0);
+        assert_eq!(parse_list("100,80mm", Dimension::Length).unwrap(), vec![0.1, 0.08]);
+        assert_eq!(parse_quantity("200", Dimension::Pressure).unwrap(), 200.0);
     }
 }

@@ -454,6 +454,7 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
     let r = resolve(c, mesher, &mut prov)?;
     let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-static")?;
     let mats = materials(&r.mesh, r.rubber, r.e_ply, r.e_belt);
     for (l, e) in r.mesh.rebar.iter().zip(&mats.rebar_youngs_pa) {
         prov.parameter(&format!("rebar {} E (Pa)", l.name), e);
@@ -622,6 +623,7 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
     };
     let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-static")?;
     let mut table = Table::new(&[
         "tread_width_mm",
         "crown_radius_mm",

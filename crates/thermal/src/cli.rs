@@ -20,7 +20,9 @@ use roadgrip_state::temperature::{
 };
 use roadgrip_state::tire_mesh::TireMesh;
 use roadgrip_state::units::{parse_quantity, Dimension};
-use roadgrip_state::{read_document, write_document, Document, InputFile, RunOutcome, StateError};
+use roadgrip_state::{
+    read_document, write_document, Document, InputFile, RunOutcome, StateError, StateKind,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -232,7 +234,9 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
         }
         (None, Some(list)) => {
             let rates = sources::parse_region_rates(list, &mesh)?;
-            sources::prescribed(&mesh, &rates, &volumes)
+            let s = sources::prescribed(&mesh, &rates, &volumes);
+            s.check("--region-source")?;
+            s
         }
         (None, None) => {
             return Err(Error::Input(
@@ -299,6 +303,7 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
 /// Run the stage: solve, write every file into `args.out`, return the summary.
 pub fn run(args: &Args) -> Result<Summary, Error> {
     let mut prov = ProvenanceBuilder::new("tire-heat", env!("CARGO_PKG_VERSION"));
+    let _lock = roadgrip_state::lock::OutputLock::acquire(&args.out, "tire-heat")?;
     let su = setup(args, &mut prov)?;
     for w in &su.warnings {
         eprintln!("tire-heat: warning: {w}");
@@ -342,15 +347,6 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             },
         );
         roadgrip_state::atomic::write_atomic(&out.join("ccx_heat.inp"), deck.as_bytes())?;
-    }
-    if matches!(
-        su.source.origin,
-        roadgrip_state::heat_source::SourceOrigin::Prescribed { .. }
-    ) {
-        write_document(
-            &out.join("heat_source.ron"),
-            &Document::new(su.source.clone(), prov.finish(RunOutcome::Completed)),
-        )?;
     }
     let solve_started = Instant::now();
     let model = Model::build(&su.mesh, &su.props, &su.source, &su.conditions)?;
@@ -474,6 +470,12 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
         }
     };
     let solve_s = solve_started.elapsed().as_secs_f64();
+    if let Some(i) = field.iter().position(|t| !t.is_finite()) {
+        return Err(Error::NotConverged(format!(
+            "the solve gave a non-finite temperature ({} at node {i}); no result is written (are the sources, {} W in all, physical?)",
+            field[i], model.source_w
+        )));
+    }
 
     // Heat balance at the end.
     let flows = model.boundary_outflow(&field);
@@ -564,6 +566,17 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             .collect(),
         warnings: warnings.clone(),
     };
+    // The prescribed sources are written with the result they produced (same outcome), never
+    // before the solve: a failed run leaves no heat_source.ron claiming to be complete.
+    if matches!(
+        su.source.origin,
+        roadgrip_state::heat_source::SourceOrigin::Prescribed { .. }
+    ) {
+        write_document(
+            &out.join("heat_source.ron"),
+            &Document::new(su.source.clone(), prov.finish(outcome.clone())),
+        )?;
+    }
     write_document(
         &out.join("temperature.ron"),
         &Document::new(doc.clone(), prov.finish(outcome)),

@@ -13,6 +13,7 @@ use std::path::Path;
 pub const MATERIALS_RON: &str = include_str!("../../../data/thermal/materials.ron");
 
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Compound {
     pub name: String,
     pub conductivity_w_mk: f64,
@@ -22,6 +23,7 @@ pub struct Compound {
 }
 
 #[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct MaterialTable {
     pub compounds: Vec<Compound>,
     pub regions: Vec<(String, String)>,
@@ -31,12 +33,7 @@ pub struct MaterialTable {
 impl MaterialTable {
     /// Parse a table; `context` names the file.
     pub fn parse(context: &str, text: &str) -> Result<Self, Error> {
-        let t: MaterialTable = ron::from_str(text).map_err(|e| StateError::Parse {
-            path: context.into(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?;
+        let t: MaterialTable = roadgrip_state::parse_ron(Path::new(context), text)?;
         for c in &t.compounds {
             for (field, v) in [
                 ("conductivity_w_mk", c.conductivity_w_mk),
@@ -309,5 +306,14 @@ mod tests {
         let (p, w) = resolve(&mesh(&["EALL"]), &MaterialTable::embedded(), None, &[], &[]).unwrap();
         assert_eq!(p[0].k, 0.28);
         assert!(w[0].contains("EALL"));
+    }
+
+    #[test]
+    fn test_material_table_with_an_unknown_field_is_refused_naming_it() {
+        let text = MATERIALS_RON.replacen("conductivity_w_mk", "conductivity: 1.0, conductivity_w_mk", 1);
+        let e = MaterialTable::parse("table.ron", &text).err().expect("refused").to_string();
+        assert!(e.contains("table.ron") && e.contains("conductivity"), "{e}");
+        let bom = format!("\u{feff}{MATERIALS_RON}");
+        assert!(MaterialTable::parse("bom.ron", &bom).is_ok());
     }
 }

@@ -112,3 +112,101 @@ fn test_unknown_region_names_are_refused() {
     a.h = vec!["ROOF=5".into()];
     assert!(refused(&a).contains("unknown boundary set"));
 }
+
+fn material(g_inf_pa: f64, tau_s: f64, poisson: f64) -> roadgrip_state::material::Material {
+    use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+    let s = |v: f64| Sourced {
+        value: v,
+        source: "test".into(),
+    };
+    Material {
+        name: "tread".into(),
+        g_inf_pa,
+        terms: vec![PronyTerm {
+            g_pa: 2.8e6,
+            tau_s,
+        }],
+        wlf: Wlf {
+            c1: 8.86,
+            c2_k: 101.6,
+            t_ref_c: 30.0,
+        },
+        poisson: s(poisson),
+        density_kg_m3: s(1200.0),
+        conductivity_w_mk: s(0.25),
+        specific_heat_j_kgk: s(1800.0),
+        fit: FitReport::default(),
+    }
+}
+
+#[test]
+fn test_material_with_negative_g_inf_or_tau_or_nu_one_half_is_refused() {
+    for (tag, m, field) in [
+        ("ginf", material(-1e6, 0.005, 0.45), "g_inf_pa"),
+        ("tau", material(1.17e6, -0.005, 0.45), "tau_s"),
+        ("nu", material(1.17e6, 0.005, 0.5), "poisson"),
+    ] {
+        let (d, mut a) = setup(tag);
+        let p = d.join("material.ron");
+        let prov = ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed);
+        write_document(&p, &Document::new(m, prov)).unwrap();
+        a.material = Some(p);
+        let e = refused(&a);
+        assert!(e.contains("material.ron") && e.contains(field), "{tag}: {e}");
+    }
+}
+
+#[test]
+fn test_operating_file_below_absolute_zero_names_the_file_field_not_a_flag() {
+    let (d, mut a) = setup("opfile");
+    let p = d.join("operating.ron");
+    let op = roadgrip_state::operating::Operating {
+        load_n: 4000.0,
+        inflation_pa: 200e3,
+        speed_m_s: 19.4,
+        slip_ratio: 0.0,
+        slip_angle_deg: 0.0,
+        ambient_c: -300.0,
+        pavement_c: 25.0,
+        contained_air_c: Some(35.0),
+    };
+    let prov = ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed);
+    write_document(&p, &Document::new(op, prov)).unwrap();
+    a.operating = Some(p);
+    a.ambient = None;
+    let e = refused(&a);
+    assert!(
+        e.contains("operating.ron") && e.contains("ambient_c") && !e.contains("--ambient"),
+        "{e}"
+    );
+}
+
+#[test]
+fn test_failed_solve_leaves_no_heat_source_marked_completed() {
+    let (_, mut a) = setup("nan");
+    a.region_source = Some("TREAD=1e308".into());
+    let e = refused(&a);
+    assert!(
+        !a.out.join("heat_source.ron").exists(),
+        "heat_source.ron written for a failed run: {e}"
+    );
+}
+
+#[test]
+fn test_interrupted_source_file_is_refused_as_input() {
+    let (d, mut a) = setup("srcint");
+    let mesh = roadgrip_state::read_document::<roadgrip_state::tire_mesh::TireMesh>(&a.mesh)
+        .unwrap()
+        .payload;
+    let volumes = roadgrip_thermal::model::cell_volumes(&mesh).unwrap();
+    let src = roadgrip_thermal::sources::prescribed(&mesh, &[("TREAD".into(), 5e4)], &volumes);
+    let p = d.join("heat_source.ron");
+    let prov = ProvenanceBuilder::new("dissipate", "0").finish(RunOutcome::Interrupted {
+        at: "revolution 2".into(),
+    });
+    write_document(&p, &Document::new(src, prov)).unwrap();
+    a.source = Some(p);
+    a.region_source = None;
+    let e = refused(&a);
+    assert!(e.contains("heat_source.ron") && e.contains("interrupted"), "{e}");
+}

@@ -164,9 +164,10 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
     let inflation = match &args.inflation {
         Some(p) => {
             prov.parameter("inflation", p);
-            Some(Inflation {
-                pressure_pa: parse_quantity(p, Dimension::Pressure)?,
-            })
+            let pressure_pa = parse_quantity(p, Dimension::Pressure)?;
+            roadgrip_state::operating::check_inflation_pa("--inflation", pressure_pa)
+                .map_err(|problem| StateError::invalid("--inflation", p, problem))?;
+            Some(Inflation { pressure_pa })
         }
         None => None,
     };
@@ -182,6 +183,7 @@ fn write_all(
     out: &Path,
     prov: &ProvenanceBuilder,
 ) -> Result<Summary, Error> {
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-mesh")?;
     std::fs::create_dir_all(out).map_err(|source| StateError::Io {
         path: out.to_path_buf(),
         action: "create",

@@ -10,7 +10,9 @@
 //! elements: the membrane is isotropic with the cord modulus, so it is as stiff across the
 //! cords as along them (an over-estimate, stated in the file); area, spacing and angle are
 //! written as comments for a conversion to Abaqus `*REBAR LAYER`. The section file gives the
-//! rebar lines as ordered node sets (CalculiX has no axisymmetric membrane).
+//! rebar lines as ordered node sets (CalculiX has no axisymmetric membrane), each with a
+//! [`REBAR_TAG`] comment line holding the layer's constants, which `tire-mesh import` reads
+//! back, so the section file round-trips with its cords.
 
 use roadgrip_state::material::Material;
 use roadgrip_state::tire::RubberDefaults;
@@ -121,6 +123,27 @@ fn rubber_sections(s: &mut String, m: &TireMesh, region: &[u16], rubber: &Rubber
     );
 }
 
+/// Start of the comment line that describes a rebar layer of the section file:
+/// `** ROADGRIP REBAR LAYER, NAME=, NSET=, MATERIAL=, E=, NU=, DENSITY=, AREA=, SPACING=, ANGLE=`
+/// (SI; the node set lists the line's nodes in order). A comment to CalculiX and Abaqus.
+pub const REBAR_TAG: &str = "** ROADGRIP REBAR LAYER";
+
+fn rebar_tag(s: &mut String, l: &RebarLayer) {
+    let r = &l.material;
+    let _ = writeln!(
+        s,
+        "{REBAR_TAG}, NAME={0}, NSET=REBAR_{0}, MATERIAL={1}, E={2}, NU={3}, DENSITY={4}, AREA={5}, SPACING={6}, ANGLE={7}",
+        l.name,
+        r.name,
+        r.youngs_modulus_pa,
+        r.poisson,
+        r.density_kg_m3,
+        l.area_m2,
+        l.spacing_m,
+        l.angle_deg
+    );
+}
+
 fn rebar_comment(s: &mut String, l: &RebarLayer) {
     let _ = writeln!(
         s,
@@ -196,6 +219,7 @@ pub fn inp_2d(m: &TireMesh, rubber: &Rubber, inflation: Option<Inflation>) -> St
             l.name,
             segs.len()
         );
+        rebar_tag(&mut s, l);
         let _ = writeln!(s, "*NSET, NSET=REBAR_{}", l.name);
         let mut nodes: Vec<u32> = segs.iter().map(|g| g[0] + 1).collect();
         if let Some(g) = segs.last() {

@@ -8,6 +8,8 @@
 //! LAYER` (`name, area, spacing, position, material, angle`), `*MATERIAL` with `*ELASTIC` and
 //! `*DENSITY` for the rebar. Keywords and set names are case-insensitive, a data line ending
 //! in a comma continues on the next line, `**` lines are comments, other keywords are skipped.
+//! The rebar of roadgrip's own section files (`tire2d.inp`: an ordered node set per layer and a
+//! [`crate::export_inp::REBAR_TAG`] comment with its constants) is read back as rebar lines.
 //!
 //! Regions: the ELSET of an element's `*ELEMENT` line, else the first `*ELSET` holding it
 //! that no `*SURFACE` or rebar section uses. Boundary sets named RIM, CAVITY, TREAD_SURFACE or
@@ -93,6 +95,65 @@ fn split_keywords(text: &str) -> Vec<Keyword> {
         k.data.push(p);
     }
     out
+}
+
+/// A rebar layer described by a [`crate::export_inp::REBAR_TAG`] comment: its constants, the
+/// node set holding its nodes in order, and the comment's line.
+struct TaggedRebar {
+    layer: RebarLayer,
+    nset: String,
+    line: usize,
+}
+
+/// The [`crate::export_inp::REBAR_TAG`] comments of `text`.
+fn tagged_rebar(file: &str, text: &str) -> Result<Vec<TaggedRebar>, Error> {
+    let tag = crate::export_inp::REBAR_TAG.to_ascii_uppercase();
+    let mut out = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let t = raw.trim();
+        if !t.to_ascii_uppercase().starts_with(&tag) {
+            continue;
+        }
+        let err = |message: String| Error::Import {
+            file: file.to_string(),
+            line: i + 1,
+            message,
+        };
+        let params: Vec<(String, &str)> = t[tag.len()..]
+            .split(',')
+            .filter_map(|p| p.split_once('='))
+            .map(|(k, v)| (k.trim().to_ascii_uppercase(), v.trim()))
+            .collect();
+        let get = |key: &str| {
+            params
+                .iter()
+                .find(|(k, _)| k == key)
+                .map(|p| p.1)
+                .ok_or_else(|| err(format!("the rebar layer comment needs {key}=")))
+        };
+        let num = |key: &str| -> Result<f64, Error> {
+            let v = get(key)?;
+            v.parse::<f64>()
+                .map_err(|_| err(format!("{key}={v} is not a number")))
+        };
+        out.push(TaggedRebar {
+            layer: RebarLayer {
+                name: get("NAME")?.to_string(),
+                material: RebarMaterial {
+                    name: get("MATERIAL")?.to_string(),
+                    youngs_modulus_pa: num("E")?,
+                    poisson: num("NU")?,
+                    density_kg_m3: num("DENSITY")?,
+                },
+                area_m2: num("AREA")?,
+                spacing_m: num("SPACING")?,
+                angle_deg: num("ANGLE")?,
+            },
+            nset: get("NSET")?.to_string(),
+            line: i + 1,
+        });
+    }
+    Ok(out)
 }
 
 /// A `*SURFACE, TYPE=ELEMENT`: name, (element or set, face) lines, keyword line.
@@ -242,6 +303,12 @@ pub fn parse_inp(file: &str, text: &str) -> Result<TireMesh, Error> {
                     }
                     let id = int(l, f[0])?;
                     let (r, z) = (num(l, f[1])?, num(l, f[2])?);
+                    if !(r.is_finite() && z.is_finite()) {
+                        return Err(err(
+                            l.no,
+                            format!("node {id} has the coordinates ({r}, {z}); expected finite numbers r, z"),
+                        ));
+                    }
                     if node_index.insert(id, nodes.len() as u32).is_some() {
                         return Err(err(l.no, format!("node {id} is defined twice")));
                     }
@@ -567,7 +634,11 @@ pub fn parse_inp(file: &str, text: &str) -> Result<TireMesh, Error> {
             node_sets.push(NodeSet { name, nodes: n });
             Ok(())
         };
+    let tagged = tagged_rebar(file, text)?;
     for (name, ids) in &nsets {
+        if tagged.iter().any(|t| t.nset.eq_ignore_ascii_case(name)) {
+            continue;
+        }
         add_nodes(name, ids, 0, &mut node_sets)?;
     }
     for (name, refs) in &node_surfaces {
@@ -695,6 +766,33 @@ pub fn parse_inp(file: &str, text: &str) -> Result<TireMesh, Error> {
                 angle_deg: *angle,
             });
         }
+    }
+    for t in &tagged {
+        let ids = &nsets
+            .iter()
+            .find(|(n, _)| n.eq_ignore_ascii_case(&t.nset))
+            .ok_or_else(|| {
+                err(
+                    t.line,
+                    format!("rebar layer {} names node set {}, which is not defined", t.layer.name, t.nset),
+                )
+            })?
+            .1;
+        let mut order = Vec::with_capacity(ids.len());
+        for id in ids {
+            order.push(*node_index.get(id).ok_or_else(|| {
+                err(t.line, format!("rebar layer {} names node {id}, which is not defined", t.layer.name))
+            })?);
+        }
+        if order.len() < 2 {
+            return Err(err(
+                t.line,
+                format!("rebar layer {} needs at least two nodes in {}", t.layer.name, t.nset),
+            ));
+        }
+        mesh.rebar_lines
+            .push((rebar.len() as u16, order.windows(2).map(|w| [w[0], w[1]]).collect()));
+        rebar.push(t.layer.clone());
     }
     if let Some(l) = lines.iter().find(|l| {
         !rebar_sections

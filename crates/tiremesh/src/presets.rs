@@ -1,6 +1,6 @@
 //! The tire presets embedded from `data/tires/` and reading of user specifications.
 
-use roadgrip_state::document::parse_document;
+use roadgrip_state::document::{parse_document, parse_ron};
 use roadgrip_state::tire::TireSpec;
 use roadgrip_state::StateError;
 use std::path::Path;
@@ -48,15 +48,29 @@ pub fn parse_spec(path: &Path, text: &str) -> Result<TireSpec, StateError> {
     let spec = if text.contains("schema:") && text.contains("payload:") {
         parse_document::<TireSpec>(path, text)?.payload
     } else {
-        ron::from_str(text).map_err(|e| StateError::Parse {
-            path: path.to_path_buf(),
-            line: e.span.start.line,
-            column: e.span.start.col,
-            message: e.code.to_string(),
-        })?
+        parse_ron(path, text)?
     };
     spec.validate(&path.display().to_string())?;
     Ok(spec)
+}
+
+/// Whether `tire` names a tire the stages can mesh: a preset, or a specification file (`.ron`)
+/// that reads and validates; otherwise what is wrong (for checking a scenario before it runs).
+pub fn known(tire: &str) -> Result<(), String> {
+    if tire.ends_with(".ron") {
+        let path = Path::new(tire);
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("cannot read the tire specification: {e}"))?;
+        return parse_spec(path, &text).map(|_| ()).map_err(|e| e.to_string());
+    }
+    if PRESETS.iter().any(|(n, _)| *n == tire) {
+        Ok(())
+    } else {
+        Err(format!(
+            "is not a tire preset ({}) nor a specification file (.ron)",
+            PRESETS.map(|p| p.0).join(", ")
+        ))
+    }
 }
 
 #[cfg(test)]
@@ -71,6 +85,18 @@ mod tests {
         }
         let e = preset("nope").unwrap_err().to_string();
         assert!(e.contains("piarc-165r15"), "{e}");
+        assert!(known("astm-e524").is_ok());
+        let e = known("piarc").unwrap_err();
+        assert!(e.contains("piarc-165r15"), "{e}");
+    }
+
+    #[test]
+    fn test_tire_spec_with_an_unknown_field_is_refused_naming_it() {
+        let text = PRESETS[0].1.replacen("section_width_m", "rim_colour: \"red\", section_width_m", 1);
+        let e = parse_spec(Path::new("my.ron"), &text)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("my.ron:") && e.contains("rim_colour"), "{e}");
     }
 
     #[test]

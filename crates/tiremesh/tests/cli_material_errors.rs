@@ -132,3 +132,15 @@ fn test_impossible_specs_and_usage_are_refused_before_writing() {
     assert!(run(&d).unwrap_err().to_string().contains("--out"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn test_negative_inflation_is_refused_before_any_file_is_written() {
+    let dir = scratch("inflation");
+    for p in ["-5kPa", "1e30Pa", "200"] {
+        let mut a = args(dir.join("out"));
+        a.inflation = Some(p.into());
+        let e = run(&a).unwrap_err().to_string();
+        assert!(e.contains("--inflation") && e.contains("2000000"), "{p}: {e}");
+        assert!(!dir.join("out").join("tire_mesh.ron").exists(), "{p}: nothing written");
+    }
+}
