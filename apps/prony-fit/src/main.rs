@@ -8,12 +8,14 @@ fn main() -> ExitCode {
     roadgrip_state::interrupt::install_handler();
     let args = roadgrip_prony::cli::Args::parse();
     let lock = match (&args.input, &args.out) {
-        (Some(_), Some(out)) => roadgrip_state::lock::OutputLock::acquire(out, "prony-fit").map(Some),
+        (Some(_), Some(out)) => {
+            roadgrip_state::lock::OutputLock::acquire(out, "prony-fit").map(Some)
+        }
         _ => Ok(None),
     };
-    let result = lock.map_err(|e| e.to_string()).and_then(|_lock| {
-        roadgrip_prony::cli::run_and_print(&args).map_err(|e| e.to_string())
-    });
+    let result = lock
+        .map_err(|e| e.to_string())
+        .and_then(|_lock| roadgrip_prony::cli::run_and_print(&args).map_err(|e| e.to_string()));
     match result {
         Ok(_) => ExitCode::SUCCESS,
         Err(e) => {

@@ -460,7 +460,10 @@ mod tests {
         let err = run(None, Some(dir.clone()), true, &["tire-mesh".into()])
             .unwrap_err()
             .to_string();
-        assert!(err.contains("tire-mesh") && err.contains("tire-heat"), "{err}");
+        assert!(
+            err.contains("tire-mesh") && err.contains("tire-heat"),
+            "{err}"
+        );
         assert!(!dir.exists(), "nothing is written for a refused run");
         assert!(check_skips(&["tire-mesh".into(), "tire-heat".into()]).is_ok());
     }
@@ -470,12 +473,19 @@ mod tests {
         let base = std::env::temp_dir().join(format!("roadgrip-badtire-{}", std::process::id()));
         std::fs::create_dir_all(&base).unwrap();
         let file = base.join("s.ron");
-        std::fs::write(&file, DEFAULT_SCENARIO.replace("\"piarc-165r15\"", "\"piarc\"")).unwrap();
+        std::fs::write(
+            &file,
+            DEFAULT_SCENARIO.replace("\"piarc-165r15\"", "\"piarc\""),
+        )
+        .unwrap();
         let out = base.join("out");
         let err = run(Some(&file), Some(out.clone()), true, &[])
             .unwrap_err()
             .to_string();
-        assert!(err.contains("s.ron") && err.contains("`tire`") && !err.contains("--preset"), "{err}");
+        assert!(
+            err.contains("s.ron") && err.contains("`tire`") && !err.contains("--preset"),
+            "{err}"
+        );
         assert!(!out.exists(), "no stage ran");
         std::fs::write(&file, DEFAULT_SCENARIO.replace("\"SMA\"", "\"SMAX\"")).unwrap();
         let err = run(Some(&file), Some(out.clone()), true, &[])

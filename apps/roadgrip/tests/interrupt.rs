@@ -31,7 +31,10 @@ fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_fi
     let record = dir.join("run.ron");
     let t0 = Instant::now();
     while !record.exists() {
-        assert!(t0.elapsed() < Duration::from_secs(60), "run.ron never appeared");
+        assert!(
+            t0.elapsed() < Duration::from_secs(60),
+            "run.ron never appeared"
+        );
         std::thread::sleep(Duration::from_millis(5));
     }
     for _ in 0..2 {

@@ -520,12 +520,13 @@ fn run_rigid_tire(a: &RigidTireArgs) -> Result<Summary, Error> {
             rigid_tire::TireSource::Geometry {
                 name: name.to_string(),
                 load_n: quantity(load, Dimension::Force, "--load")?,
-                pressure_pa: quantity(pressure, Dimension::Pressure, "--pressure")
-                    .and_then(|p| {
+                pressure_pa: quantity(pressure, Dimension::Pressure, "--pressure").and_then(
+                    |p| {
                         roadgrip_state::operating::check_inflation_pa("--pressure", p)
                             .map_err(|problem| Error::input("--pressure", problem))?;
                         Ok(p)
-                    })?,
+                    },
+                )?,
             }
         }
     };
@@ -585,7 +586,10 @@ mod tests {
         let e = read_document::<Hydro>(&out.join("hydro.ron"))
             .unwrap_err()
             .to_string();
-        assert!(e.contains("failed"), "a failed run's state is no input: {e}");
+        assert!(
+            e.contains("failed"),
+            "a failed run's state is no input: {e}"
+        );
         assert!(doc.payload.solver[0].status.starts_with("unstable"));
     }
 
@@ -802,10 +806,17 @@ mod tests {
     #[test]
     fn test_empirical_pressure_of_1e30_or_200_pa_is_refused() {
         for p in ["1e30", "200", "200Pa"] {
-            let e = run_empirical(&empirical_at(p, None)).unwrap_err().to_string();
-            assert!(e.contains("--pressure") && e.contains("2000000"), "{p}: {e}");
+            let e = run_empirical(&empirical_at(p, None))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("--pressure") && e.contains("2000000"),
+                "{p}: {e}"
+            );
         }
-        let e = run_empirical(&empirical_at("200", None)).unwrap_err().to_string();
+        let e = run_empirical(&empirical_at("200", None))
+            .unwrap_err()
+            .to_string();
         assert!(e.contains("200kPa"), "the hint names the unit: {e}");
         assert!(!tmp("absurd").join("hydro.ron").exists(), "nothing written");
     }
@@ -824,7 +835,10 @@ mod tests {
         let e = run_dambreak(&dambreak(&out, 100_000, None))
             .unwrap_err()
             .to_string();
-        assert!(e.contains("--cells-per-a") && e.contains("GB") && e.contains("limit"), "{e}");
+        assert!(
+            e.contains("--cells-per-a") && e.contains("GB") && e.contains("limit"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -849,6 +863,9 @@ mod tests {
         let t0 = std::time::Instant::now();
         let e = run_rigid_tire(&a).unwrap_err().to_string();
         assert!(e.contains("--cell") && e.contains("limit"), "{e}");
-        assert!(t0.elapsed().as_secs_f64() < 5.0, "refused before the work");
+        assert!(
+            t0.elapsed().as_secs_f64() < 2.0,
+            "refused before the body is built at 0.01 mm (seconds of work)"
+        );
     }
 }

@@ -20,7 +20,10 @@ pub fn check(field: &str, grid: &Grid, with_body: bool) -> Result<(), Error> {
     let n = &grid.n[..grid.dim];
     let what = format!(
         "a grid of {} cells",
-        n.iter().map(|n| n.to_string()).collect::<Vec<_>>().join(" x ")
+        n.iter()
+            .map(|n| n.to_string())
+            .collect::<Vec<_>>()
+            .join(" x ")
     );
     roadgrip_state::memory::check_fits(&what, flow_bytes(grid, with_body))
         .map_err(|problem| Error::input(field, problem))

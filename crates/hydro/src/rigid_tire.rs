@@ -110,7 +110,16 @@ impl Config {
                 }
                 match name.as_str() {
                     "piarc-165r15" => {
-                        Ok(TireShape::piarc_165r15().body(self.cell, *load_n, *pressure_pa))
+                        let shape = TireShape::piarc_165r15();
+                        // The body at the requested cell takes long to build: size the grid on
+                        // a coarse one first, so that a grid too large is refused at once.
+                        let coarse = shape.body(self.cell.max(COARSE_CELL), *load_n, *pressure_pa);
+                        crate::memory::check(
+                            "--cell",
+                            &grid_for(&coarse, self.water_depth, self.cell),
+                            true,
+                        )?;
+                        Ok(shape.body(self.cell, *load_n, *pressure_pa))
                     }
                     g => Err(Error::input(
                         "--geometry",
@@ -131,6 +140,18 @@ pub struct SpeedRun {
     pub record: SolverRecord,
 }
 
+/// Cell size of the body that sizes the grid before the body at the requested cell is built, m.
+const COARSE_CELL: f64 = 4e-3;
+
+/// The half box of `body` over a film of `depth` in cells of `dx` (m).
+fn grid_for(body: &TireBody, depth: f64, dx: f64) -> Grid {
+    let hb = body.half_box(depth);
+    let nx = ((hb.x.1 - hb.x.0) / dx).round() as usize;
+    let ny = (hb.y / dx).round() as usize;
+    let nz = (hb.height / dx).ceil() as usize;
+    Grid::new(3, [nx, ny, nz], dx, [hb.x.0, 0.0, 0.0])
+}
+
 /// Courant number of the rigid-tire runs (the solver caps it at 80 % of its acoustic limit).
 pub const RIGID_TIRE_CFL: f64 = 0.4;
 
@@ -149,11 +170,7 @@ pub struct Placed {
 impl Placed {
     /// The half box of `body` over a film of `depth` in cells of `dx` (m), and the body on it.
     pub fn new(body: TireBody, depth: f64, dx: f64) -> Result<Self, Error> {
-        let hb = body.half_box(depth);
-        let nx = ((hb.x.1 - hb.x.0) / dx).round() as usize;
-        let ny = (hb.y / dx).round() as usize;
-        let nz = (hb.height / dx).ceil() as usize;
-        let grid = Grid::new(3, [nx, ny, nz], dx, [hb.x.0, 0.0, 0.0]);
+        let grid = grid_for(&body, depth, dx);
         crate::memory::check("--cell", &grid, true)?;
         let surface = body.moving_surface(1.0);
         let field = rasterize(&grid, &surface, DEFAULT_SUB)?;

@@ -136,11 +136,19 @@ impl MixSpec {
     /// Whether `name_or_path` is a mix [`MixSpec::load`] reads (a preset or a valid
     /// specification file); otherwise what is wrong (for checking a scenario before it runs).
     pub fn known(name_or_path: &str) -> Result<(), String> {
-        if PRESETS.iter().any(|(n, _)| n.eq_ignore_ascii_case(name_or_path)) {
+        if PRESETS
+            .iter()
+            .any(|(n, _)| n.eq_ignore_ascii_case(name_or_path))
+        {
             return Ok(());
         }
-        if Path::new(name_or_path).extension().is_some_and(|e| e == "ron") {
-            return Self::load(name_or_path).map(|_| ()).map_err(|e| e.to_string());
+        if Path::new(name_or_path)
+            .extension()
+            .is_some_and(|e| e == "ron")
+        {
+            return Self::load(name_or_path)
+                .map(|_| ())
+                .map_err(|e| e.to_string());
         }
         Err(format!(
             "is not a known mix ({}) nor a mix specification file (.ron)",

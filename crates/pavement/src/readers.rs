@@ -376,7 +376,9 @@ mod tests {
         let p = tmp("eu.csv", "0,5;1,25;2\n-0,5;3,0;4,75\n");
         let g = read_csv_grid(&p, 1e-4).unwrap();
         assert_eq!((g.nx, g.ny), (3, 2));
-        assert!((g.heights_m[1] - 1.25e-3).abs() < 1e-15 && (g.heights_m[5] - 4.75e-3).abs() < 1e-15);
+        assert!(
+            (g.heights_m[1] - 1.25e-3).abs() < 1e-15 && (g.heights_m[5] - 4.75e-3).abs() < 1e-15
+        );
         let p = tmp("eu_blank.csv", "0,5 1,25 2,0\n-0,5 3,0 4,75\n");
         let g = read_csv_grid(&p, 1e-4).unwrap();
         assert_eq!((g.nx, g.ny), (3, 2));
@@ -392,7 +394,11 @@ mod tests {
         let e = read_csv_grid(&p, 1e-4).unwrap_err().to_string();
         assert!(e.contains(":1:") && e.contains("NaN"), "{e}");
         let p = tmp("hdr.csv", "x,y,z\n1,2,3\n4,5,6\n");
-        assert_eq!(read_csv_grid(&p, 1e-4).unwrap().ny, 2, "a word header is skipped");
+        assert_eq!(
+            read_csv_grid(&p, 1e-4).unwrap().ny,
+            2,
+            "a word header is skipped"
+        );
     }
 
     #[test]

@@ -282,7 +282,10 @@ mod tests {
             let p = temp_file("failed.ron", &to_ron(&d).unwrap());
             let err = read_document::<Probe>(&p).unwrap_err().to_string();
             assert!(err.contains("failed.ron") && err.contains(said), "{err}");
-            assert!(read_record::<Probe>(&p).is_ok(), "the record stays readable");
+            assert!(
+                read_record::<Probe>(&p).is_ok(),
+                "the record stays readable"
+            );
         }
     }
 
@@ -292,6 +295,9 @@ mod tests {
         d.payload.length_m = -1.0;
         let p = temp_file("negative.ron", &to_ron(&d).unwrap());
         let err = read_document::<Probe>(&p).unwrap_err().to_string();
-        assert!(err.contains("negative.ron") && err.contains("length_m"), "{err}");
+        assert!(
+            err.contains("negative.ron") && err.contains("length_m"),
+            "{err}"
+        );
     }
 }

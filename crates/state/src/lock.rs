@@ -144,13 +144,18 @@ mod tests {
         let first = OutputLock::acquire(&d, "pave-surface").unwrap();
         let text = fs::read_to_string(d.join(LOCK_FILE)).unwrap();
         assert_eq!(text.trim(), format!("{} pave-surface", std::process::id()));
-        let e = OutputLock::acquire(&d, "tire-heat").unwrap_err().to_string();
+        let e = OutputLock::acquire(&d, "tire-heat")
+            .unwrap_err()
+            .to_string();
         assert!(
             e.contains(&std::process::id().to_string()) && e.contains("pave-surface"),
             "{e}"
         );
         drop(first);
-        assert!(!d.join(LOCK_FILE).exists(), "the lock is removed at the end");
+        assert!(
+            !d.join(LOCK_FILE).exists(),
+            "the lock is removed at the end"
+        );
         let again = OutputLock::acquire(&d, "tire-heat");
         assert!(again.is_ok());
         drop(again);

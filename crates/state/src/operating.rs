@@ -53,7 +53,7 @@ impl Operating {
             ("load_n", self.load_n, LIMITS.load_n, "N", ""),
             ("speed_m_s", self.speed_m_s, LIMITS.speed_m_s, "m/s", ""),
         ] {
-            if !(value >= lo && value <= hi) {
+            if !(lo..=hi).contains(&value) {
                 return bad(
                     field,
                     format!("is {value} {unit}; expected {lo} to {hi} {unit}{hint}"),
@@ -95,7 +95,7 @@ impl Operating {
 /// hint that a bare number is Pa (`field` names where it came from, for the hint's wording).
 pub fn check_inflation_pa(field: &str, p: f64) -> Result<(), String> {
     let (lo, hi) = LIMITS.inflation_pa;
-    if p >= lo && p <= hi {
+    if (lo..=hi).contains(&p) {
         return Ok(());
     }
     let hint = if p > 0.0 && p < lo && field.starts_with("--") {

@@ -158,11 +158,23 @@ mod tests {
     #[test]
     fn test_scenario_with_misspelt_field_is_refused_naming_it() {
         for (field, text) in [
-            ("rheology_file", format!(r#"(name: "x", rheology_file: Some("my_dsr.csv"), {OPERATING})"#)),
-            ("tyre", format!(r#"(name: "x", tyre: "astm-e524", {OPERATING})"#)),
+            (
+                "rheology_file",
+                format!(r#"(name: "x", rheology_file: Some("my_dsr.csv"), {OPERATING})"#),
+            ),
+            (
+                "tyre",
+                format!(r#"(name: "x", tyre: "astm-e524", {OPERATING})"#),
+            ),
             (
                 "contained_air_C",
-                format!(r#"(name: "x", {})"#, OPERATING.replace("pavement_c: 25", "pavement_c: 25, contained_air_C: Some(40)")),
+                format!(
+                    r#"(name: "x", {})"#,
+                    OPERATING.replace(
+                        "pavement_c: 25",
+                        "pavement_c: 25, contained_air_C: Some(40)"
+                    )
+                ),
             ),
         ] {
             let e = Scenario::parse(Path::new("s.ron"), &text)
@@ -175,7 +187,10 @@ mod tests {
     #[test]
     fn test_scenario_with_a_byte_order_mark_is_read() {
         let text = format!("\u{feff}(name: \"x\", {OPERATING})");
-        assert_eq!(Scenario::parse(Path::new("s.ron"), &text).unwrap().name, "x");
+        assert_eq!(
+            Scenario::parse(Path::new("s.ron"), &text).unwrap().name,
+            "x"
+        );
     }
 
     #[test]
@@ -191,11 +206,17 @@ mod tests {
 
     #[test]
     fn test_scenario_ambient_below_absolute_zero_names_the_file_field() {
-        let text = format!(r#"(name: "x", {})"#, OPERATING.replace("ambient_c: 20", "ambient_c: -300"));
+        let text = format!(
+            r#"(name: "x", {})"#,
+            OPERATING.replace("ambient_c: 20", "ambient_c: -300")
+        );
         let e = Scenario::parse(Path::new("s.ron"), &text)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("s.ron") && e.contains("ambient_c") && !e.contains("--"), "{e}");
+        assert!(
+            e.contains("s.ron") && e.contains("ambient_c") && !e.contains("--"),
+            "{e}"
+        );
     }
 
     #[test]
@@ -209,20 +230,35 @@ mod tests {
 
     #[test]
     fn test_scenario_unknown_tire_or_mix_is_named_as_its_field() {
-        let s = Scenario::parse(Path::new("s.ron"), &format!(r#"(name: "x", tire: "piarc", mix: "SMAX", {OPERATING})"#)).unwrap();
-        let known = |list: &'static [&'static str]| move |n: &str| {
-            if list.contains(&n) { Ok(()) } else { Err(format!("is not one of {}", list.join(", "))) }
+        let s = Scenario::parse(
+            Path::new("s.ron"),
+            &format!(r#"(name: "x", tire: "piarc", mix: "SMAX", {OPERATING})"#),
+        )
+        .unwrap();
+        let known = |list: &'static [&'static str]| {
+            move |n: &str| {
+                if list.contains(&n) {
+                    Ok(())
+                } else {
+                    Err(format!("is not one of {}", list.join(", ")))
+                }
+            }
         };
         let e = s
             .check_references("s.ron", known(&["piarc-165r15"]), known(&["SMA"]))
             .unwrap_err()
             .to_string();
-        assert!(e.contains("s.ron") && e.contains("`tire`") && e.contains("piarc-165r15"), "{e}");
+        assert!(
+            e.contains("s.ron") && e.contains("`tire`") && e.contains("piarc-165r15"),
+            "{e}"
+        );
         let e = s
             .check_references("s.ron", known(&["piarc"]), known(&["SMA"]))
             .unwrap_err()
             .to_string();
         assert!(e.contains("`mix`") && e.contains("SMAX"), "{e}");
-        assert!(s.check_references("s.ron", known(&["piarc"]), known(&["SMAX"])).is_ok());
+        assert!(s
+            .check_references("s.ron", known(&["piarc"]), known(&["SMAX"]))
+            .is_ok());
     }
 }

@@ -191,7 +191,7 @@ impl Surface {
         if let Some(k) = self
             .heights_m
             .iter()
-            .position(|h| !(h.abs() <= MAX_HEIGHT_M))
+            .position(|h| !(h.is_finite() && h.abs() <= MAX_HEIGHT_M))
         {
             return Err(bad(
                 &format!("heights_m[{k}]"),

@@ -177,19 +177,33 @@ impl TireMesh {
     pub fn validate(&self, context: &str) -> Result<(), StateError> {
         let m = &self.mesh2d;
         let n = m.nodes.len() as u32;
-        if let Some(i) = m.nodes.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+        if let Some(i) = m
+            .nodes
+            .iter()
+            .position(|p| !p.iter().all(|x| x.is_finite()))
+        {
             return Err(StateError::invalid(
                 context,
                 format!("mesh2d.nodes[{i}]"),
-                format!("is {:?}; coordinates must be finite lengths in m", m.nodes[i]),
+                format!(
+                    "is {:?}; coordinates must be finite lengths in m",
+                    m.nodes[i]
+                ),
             ));
         }
         if let Some(m3) = &self.mesh3d {
-            if let Some(i) = m3.nodes.iter().position(|p| !p.iter().all(|x| x.is_finite())) {
+            if let Some(i) = m3
+                .nodes
+                .iter()
+                .position(|p| !p.iter().all(|x| x.is_finite()))
+            {
                 return Err(StateError::invalid(
                     context,
                     format!("mesh3d.nodes[{i}]"),
-                    format!("is {:?}; coordinates must be finite lengths in m", m3.nodes[i]),
+                    format!(
+                        "is {:?}; coordinates must be finite lengths in m",
+                        m3.nodes[i]
+                    ),
                 ));
             }
         }

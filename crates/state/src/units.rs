@@ -230,7 +230,10 @@ mod tests {
             .to_string();
         assert!(e.contains("unit"), "{e}");
         assert_eq!(parse_quantity("0", Dimension::Length).unwrap(), 0.0);
-        assert_eq!(parse_list("100,80mm", Dimension::Length).unwrap(), vec![0.1, 0.08]);
+        assert_eq!(
+            parse_list("100,80mm", Dimension::Length).unwrap(),
+            vec![0.1, 0.08]
+        );
         assert_eq!(parse_quantity("200", Dimension::Pressure).unwrap(), 200.0);
     }
 }

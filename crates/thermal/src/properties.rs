@@ -310,8 +310,15 @@ mod tests {
 
     #[test]
     fn test_material_table_with_an_unknown_field_is_refused_naming_it() {
-        let text = MATERIALS_RON.replacen("conductivity_w_mk", "conductivity: 1.0, conductivity_w_mk", 1);
-        let e = MaterialTable::parse("table.ron", &text).err().expect("refused").to_string();
+        let text = MATERIALS_RON.replacen(
+            "conductivity_w_mk",
+            "conductivity: 1.0, conductivity_w_mk",
+            1,
+        );
+        let e = MaterialTable::parse("table.ron", &text)
+            .err()
+            .expect("refused")
+            .to_string();
         assert!(e.contains("table.ron") && e.contains("conductivity"), "{e}");
         let bom = format!("\u{feff}{MATERIALS_RON}");
         assert!(MaterialTable::parse("bom.ron", &bom).is_ok());

@@ -122,10 +122,7 @@ fn material(g_inf_pa: f64, tau_s: f64, poisson: f64) -> roadgrip_state::material
     Material {
         name: "tread".into(),
         g_inf_pa,
-        terms: vec![PronyTerm {
-            g_pa: 2.8e6,
-            tau_s,
-        }],
+        terms: vec![PronyTerm { g_pa: 2.8e6, tau_s }],
         wlf: Wlf {
             c1: 8.86,
             c2_k: 101.6,
@@ -152,7 +149,10 @@ fn test_material_with_negative_g_inf_or_tau_or_nu_one_half_is_refused() {
         write_document(&p, &Document::new(m, prov)).unwrap();
         a.material = Some(p);
         let e = refused(&a);
-        assert!(e.contains("material.ron") && e.contains(field), "{tag}: {e}");
+        assert!(
+            e.contains("material.ron") && e.contains(field),
+            "{tag}: {e}"
+        );
     }
 }
 
@@ -208,5 +208,8 @@ fn test_interrupted_source_file_is_refused_as_input() {
     a.source = Some(p);
     a.region_source = None;
     let e = refused(&a);
-    assert!(e.contains("heat_source.ron") && e.contains("interrupted"), "{e}");
+    assert!(
+        e.contains("heat_source.ron") && e.contains("interrupted"),
+        "{e}"
+    );
 }

@@ -774,24 +774,38 @@ pub fn parse_inp(file: &str, text: &str) -> Result<TireMesh, Error> {
             .ok_or_else(|| {
                 err(
                     t.line,
-                    format!("rebar layer {} names node set {}, which is not defined", t.layer.name, t.nset),
+                    format!(
+                        "rebar layer {} names node set {}, which is not defined",
+                        t.layer.name, t.nset
+                    ),
                 )
             })?
             .1;
         let mut order = Vec::with_capacity(ids.len());
         for id in ids {
             order.push(*node_index.get(id).ok_or_else(|| {
-                err(t.line, format!("rebar layer {} names node {id}, which is not defined", t.layer.name))
+                err(
+                    t.line,
+                    format!(
+                        "rebar layer {} names node {id}, which is not defined",
+                        t.layer.name
+                    ),
+                )
             })?);
         }
         if order.len() < 2 {
             return Err(err(
                 t.line,
-                format!("rebar layer {} needs at least two nodes in {}", t.layer.name, t.nset),
+                format!(
+                    "rebar layer {} needs at least two nodes in {}",
+                    t.layer.name, t.nset
+                ),
             ));
         }
-        mesh.rebar_lines
-            .push((rebar.len() as u16, order.windows(2).map(|w| [w[0], w[1]]).collect()));
+        mesh.rebar_lines.push((
+            rebar.len() as u16,
+            order.windows(2).map(|w| [w[0], w[1]]).collect(),
+        ));
         rebar.push(t.layer.clone());
     }
     if let Some(l) = lines.iter().find(|l| {

@@ -61,7 +61,9 @@ pub fn known(tire: &str) -> Result<(), String> {
         let path = Path::new(tire);
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("cannot read the tire specification: {e}"))?;
-        return parse_spec(path, &text).map(|_| ()).map_err(|e| e.to_string());
+        return parse_spec(path, &text)
+            .map(|_| ())
+            .map_err(|e| e.to_string());
     }
     if PRESETS.iter().any(|(n, _)| *n == tire) {
         Ok(())
@@ -92,7 +94,10 @@ mod tests {
 
     #[test]
     fn test_tire_spec_with_an_unknown_field_is_refused_naming_it() {
-        let text = PRESETS[0].1.replacen("section_width_m", "rim_colour: \"red\", section_width_m", 1);
+        let text =
+            PRESETS[0]
+                .1
+                .replacen("section_width_m", "rim_colour: \"red\", section_width_m", 1);
         let e = parse_spec(Path::new("my.ron"), &text)
             .unwrap_err()
             .to_string();

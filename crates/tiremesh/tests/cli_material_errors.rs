@@ -140,7 +140,13 @@ fn test_negative_inflation_is_refused_before_any_file_is_written() {
         let mut a = args(dir.join("out"));
         a.inflation = Some(p.into());
         let e = run(&a).unwrap_err().to_string();
-        assert!(e.contains("--inflation") && e.contains("2000000"), "{p}: {e}");
-        assert!(!dir.join("out").join("tire_mesh.ron").exists(), "{p}: nothing written");
+        assert!(
+            e.contains("--inflation") && e.contains("2000000"),
+            "{p}: {e}"
+        );
+        assert!(
+            !dir.join("out").join("tire_mesh.ron").exists(),
+            "{p}: nothing written"
+        );
     }
 }

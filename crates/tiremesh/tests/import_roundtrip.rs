@@ -17,11 +17,27 @@ fn test_import_of_the_exported_section_keeps_all_four_cord_layers() {
     assert_eq!(m.rebar.len(), 4, "the PIARC tire has four cord layers");
     let text = inp_2d(&m, &Rubber::from_defaults(&spec.rubber), None);
     let back = parse_inp("tire2d.inp", &text).unwrap();
-    assert_eq!(back.rebar, m.rebar, "layers with their constants, bit for bit");
+    assert_eq!(
+        back.rebar, m.rebar,
+        "layers with their constants, bit for bit"
+    );
     assert_eq!(back.mesh2d.rebar_lines, m.mesh2d.rebar_lines);
-    assert_eq!(back.mesh2d.nodes, m.mesh2d.nodes);
+    // Nodes are written with 13 significant digits: within 1e-13 m of 0.3 m.
+    assert_eq!(back.mesh2d.nodes.len(), m.mesh2d.nodes.len());
+    let worst = back
+        .mesh2d
+        .nodes
+        .iter()
+        .zip(&m.mesh2d.nodes)
+        .map(|(a, b)| (a[0] - b[0]).abs().max((a[1] - b[1]).abs()))
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-13, "nodes moved by {worst} m");
     assert!(
-        !back.mesh2d.node_sets.iter().any(|s| s.name.starts_with("REBAR_")),
+        !back
+            .mesh2d
+            .node_sets
+            .iter()
+            .any(|s| s.name.starts_with("REBAR_")),
         "the rebar node sets are read as rebar, not as boundary sets"
     );
 }
