@@ -37,12 +37,16 @@ fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_fi
         );
         std::thread::sleep(Duration::from_millis(5));
     }
-    for _ in 0..2 {
+    for k in 0..2 {
         let status = Command::new("kill")
             .args(["-TERM", &child.id().to_string()])
             .status()
             .unwrap();
-        assert!(status.success());
+        // The second may find the run already ended by the first (at the end of a short stage).
+        assert!(
+            k == 1 || status.success(),
+            "the run ended before any signal"
+        );
         std::thread::sleep(Duration::from_millis(30));
     }
     let out = child.wait_with_output().unwrap();
