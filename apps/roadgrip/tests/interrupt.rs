@@ -21,7 +21,7 @@ fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
 fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_files() {
     let dir = std::env::temp_dir().join(format!("roadgrip-sigterm-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    let mut child = Command::new(env!("CARGO_BIN_EXE_roadgrip"))
+    let child = Command::new(env!("CARGO_BIN_EXE_roadgrip"))
         .args(["run", "--quiet", "--skip", "tire-static", "--out"])
         .arg(&dir)
         .stdout(Stdio::null())
