@@ -30,6 +30,10 @@ pub struct CacheEntry {
 impl StateKind for CacheEntry {
     const SCHEMA: &'static str = "roadgrip.cache-entry";
     const VERSION: u32 = 1;
+    /// A record of keys, paths and outcomes: nothing physical to range-check.
+    fn check(&self, _context: &str) -> Result<(), roadgrip_state::StateError> {
+        Ok(())
+    }
 }
 
 /// How a case came by a cached stage output.

@@ -77,6 +77,10 @@ pub struct Plan {
 impl roadgrip_state::StateKind for Plan {
     const SCHEMA: &'static str = "roadgrip.study-plan";
     const VERSION: u32 = 1;
+    /// A record of keys, paths and outcomes: nothing physical to range-check.
+    fn check(&self, _context: &str) -> Result<(), roadgrip_state::StateError> {
+        Ok(())
+    }
 }
 
 impl Plan {

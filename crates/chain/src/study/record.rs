@@ -44,6 +44,10 @@ pub struct CaseRecord {
 impl StateKind for CaseRecord {
     const SCHEMA: &'static str = "roadgrip.study-case";
     const VERSION: u32 = 1;
+    /// A record of keys, paths and outcomes: nothing physical to range-check.
+    fn check(&self, _context: &str) -> Result<(), roadgrip_state::StateError> {
+        Ok(())
+    }
 }
 
 impl CaseRecord {
@@ -78,6 +82,10 @@ pub struct StudyRecord {
 impl StateKind for StudyRecord {
     const SCHEMA: &'static str = "roadgrip.study";
     const VERSION: u32 = 1;
+    /// A record of keys, paths and outcomes: nothing physical to range-check.
+    fn check(&self, _context: &str) -> Result<(), roadgrip_state::StateError> {
+        Ok(())
+    }
 }
 
 /// The name of this machine, for the records.
