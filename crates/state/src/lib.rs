@@ -17,6 +17,7 @@ pub mod interrupt;
 pub mod material;
 pub mod operating;
 pub mod provenance;
+pub mod rolling;
 pub mod run;
 pub mod scenario;
 pub mod summary;

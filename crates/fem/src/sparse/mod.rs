@@ -7,11 +7,13 @@
 //! pattern and reuses it for every numeric factorisation (every Newton iteration, every time
 //! step).
 
+mod assemble;
 mod matrix;
 mod nested_dissection;
 mod pattern;
 mod solver;
 
+pub use assemble::{assemble_items, Items, Local};
 pub use matrix::CscMatrix;
 pub use nested_dissection::nested_dissection_dofs;
 pub use pattern::{ElementPositions, SparsityPattern};

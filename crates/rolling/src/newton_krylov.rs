@@ -1,0 +1,274 @@
+//! Newton-Krylov for the steady-rolling equations R(u) = 0.
+//!
+//! The residual of steady rolling carries the transport of history along the rings (the
+//! viscoelastic internal stresses and the tangential contact tractions): the stress at a point
+//! depends on the deformation at every point upstream on its ring. Its exact Jacobian couples
+//! whole rings and is not formed. Instead each Newton correction solves J du = -R by GMRES
+//! ([`crate::krylov`]) with J v = (R(u + eps v) - R(u)) / eps (a directional difference of the
+//! residual: exact transport, no assumption), preconditioned by a sparse LU factorisation of
+//! the local tangent (every point's own algorithmic tangent, history held) — the tangent a
+//! staggered scheme would use, here only the preconditioner. The factorisation is kept while
+//! GMRES converges in few iterations and renewed when it does not; a backtracking line search
+//! on |R| guards each correction.
+
+use crate::krylov::gmres;
+use roadgrip_fem::sparse::{CscMatrix, DirectSolver};
+use std::time::Instant;
+
+/// A steady problem: residual, local tangent, the dofs held at their current values.
+pub trait SteadyProblem {
+    fn n_dofs(&self) -> usize;
+    /// Dofs held at their current value (prescribed displacements).
+    fn fixed(&self) -> &[usize];
+    /// R(u) into `r`; returns the force scale (N) the convergence test is relative to, or why
+    /// the state cannot be evaluated (an inverted element).
+    fn residual(&mut self, u: &[f64], r: &mut [f64]) -> Result<f64, String>;
+    /// The local tangent at `u` into `k` (on the problem's pattern).
+    fn tangent(&mut self, u: &[f64], k: &mut CscMatrix) -> Result<(), String>;
+    /// Called after an accepted correction (progress reporting), with |R| and the iteration.
+    fn progress(&mut self, _iteration: usize, _residual: f64) {}
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Options {
+    /// Converged when |R_free| <= tolerance x force scale.
+    pub tolerance: f64,
+    pub max_newton: usize,
+    /// GMRES stops at |J du + R| <= forcing |R|.
+    pub forcing: f64,
+    pub restart: usize,
+    pub max_krylov: usize,
+    /// Renew the factorisation when a GMRES solve needed more products than this.
+    pub refactor_after: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            tolerance: 1e-6,
+            max_newton: 30,
+            forcing: 1e-3,
+            restart: 40,
+            max_krylov: 120,
+            refactor_after: 25,
+        }
+    }
+}
+
+/// How a solve went.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Report {
+    pub newton: usize,
+    /// Products with J (residual evaluations inside GMRES).
+    pub krylov: usize,
+    /// |R_free| before each correction and at the end, N.
+    pub residuals: Vec<f64>,
+    pub factorisations: usize,
+    pub factor_s: f64,
+    pub residual_evaluations: usize,
+    pub residual_s: f64,
+    pub solve_s: f64,
+    pub converged: bool,
+}
+
+/// Why a solve stopped.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NkError {
+    #[error("Newton-Krylov did not converge in {iterations} corrections; |R| (N): {}", fmt(&.report.residuals))]
+    NotConverged { iterations: usize, report: Report },
+    #[error("{0}")]
+    Problem(String),
+    #[error("linear solver: {0}")]
+    Linear(String),
+    #[error("interrupted")]
+    Interrupted(Report),
+}
+
+fn fmt(h: &[f64]) -> String {
+    h.iter()
+        .map(|r| format!("{r:.3e}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn free_norm(r: &[f64], fixed: &[bool]) -> f64 {
+    r.iter()
+        .zip(fixed)
+        .filter(|(_, f)| !**f)
+        .map(|(v, _)| v * v)
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Assemble the local tangent at `x`, hold the fixed dofs (identity rows and columns scaled
+/// to the largest diagonal entry) and factor it.
+fn factor<P: SteadyProblem>(
+    p: &mut P,
+    x: &[f64],
+    linear: &mut DirectSolver,
+    k: &mut CscMatrix,
+    is_fixed: &[bool],
+    rep: &mut Report,
+) -> Result<(), NkError> {
+    let t = Instant::now();
+    p.tangent(x, k).map_err(NkError::Problem)?;
+    let diag = k.diagonal().iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+    let mut rhs = vec![0.0; is_fixed.len()];
+    for (d, f) in is_fixed.iter().enumerate() {
+        if *f {
+            k.constrain(d, 0.0, diag, &mut rhs);
+        }
+    }
+    linear.factor(k).map_err(|e| NkError::Linear(e.to_string()))?;
+    rep.factorisations += 1;
+    rep.factor_s += t.elapsed().as_secs_f64();
+    Ok(())
+}
+
+/// Solve R(u) = 0 from `u` (updated in place) with the factorisation `linear` of the tangent
+/// `k` (both on the problem's pattern).
+pub fn solve<P: SteadyProblem>(
+    problem: &mut P,
+    u: &mut [f64],
+    linear: &mut DirectSolver,
+    k: &mut CscMatrix,
+    options: &Options,
+) -> Result<Report, NkError> {
+    let n = problem.n_dofs();
+    let mut is_fixed = vec![false; n];
+    for &d in problem.fixed() {
+        is_fixed[d] = true;
+    }
+    let mut rep = Report::default();
+    let mut r = vec![0.0; n];
+    let mut rt = vec![0.0; n];
+    let eval = |p: &mut P, x: &[f64], out: &mut [f64], rep: &mut Report| {
+        let t = Instant::now();
+        let s = p.residual(x, out);
+        rep.residual_s += t.elapsed().as_secs_f64();
+        rep.residual_evaluations += 1;
+        for (o, f) in out.iter_mut().zip(&is_fixed) {
+            if *f {
+                *o = 0.0;
+            }
+        }
+        s
+    };
+    let scale = eval(problem, u, &mut r, &mut rep).map_err(NkError::Problem)?;
+    let reference = scale.max(1e-30);
+    let mut rn = free_norm(&r, &is_fixed);
+    factor(problem, u, linear, k, &is_fixed, &mut rep)?;
+    let mut du = vec![0.0; n];
+    let mut trial = vec![0.0; n];
+    let mut forcing = options.forcing.max(1e-8);
+    for it in 0..options.max_newton {
+        rep.residuals.push(rn);
+        problem.progress(it, rn);
+        if rn <= options.tolerance * reference {
+            rep.newton = it;
+            rep.converged = true;
+            return Ok(rep);
+        }
+        if roadgrip_state::interrupt::interrupted() {
+            return Err(NkError::Interrupted(rep));
+        }
+        let b: Vec<f64> = r.iter().map(|v| -v).collect();
+        let unorm = u.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let t = Instant::now();
+        let mut bad = None;
+        let gm = {
+            let base = &r;
+            let u0: &[f64] = u;
+            let mut shifted = vec![0.0; n];
+            let mut r_shift = vec![0.0; n];
+            let problem_ref = &mut *problem;
+            let rep_ref = &mut rep;
+            let linear_ref = &*linear;
+            gmres(
+                &b,
+                &mut du,
+                |v, out| {
+                    let vn = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if vn == 0.0 {
+                        out.iter_mut().for_each(|o| *o = 0.0);
+                        return;
+                    }
+                    let eps = 1e-8 * (1.0 + unorm) / vn;
+                    for i in 0..n {
+                        shifted[i] = u0[i] + eps * v[i];
+                    }
+                    match eval(problem_ref, &shifted, &mut r_shift, rep_ref) {
+                        Ok(_) => {
+                            for i in 0..n {
+                                out[i] = if is_fixed[i] {
+                                    v[i]
+                                } else {
+                                    (r_shift[i] - base[i]) / eps
+                                };
+                            }
+                        }
+                        Err(e) => {
+                            bad = Some(e);
+                            out.iter_mut().for_each(|o| *o = 0.0);
+                        }
+                    }
+                },
+                |v, out| {
+                    out.copy_from_slice(v);
+                    linear_ref.solve(out);
+                },
+                forcing,
+                options.restart,
+                options.max_krylov,
+            )
+        };
+        rep.solve_s += t.elapsed().as_secs_f64();
+        if let Some(e) = bad {
+            return Err(NkError::Problem(e));
+        }
+        rep.krylov += gm.iterations;
+        // backtracking line search on |R|
+        let mut step = 1.0;
+        let mut accepted = false;
+        for _ in 0..8 {
+            for i in 0..n {
+                trial[i] = u[i] + step * du[i];
+            }
+            if let Ok(_s) = eval(problem, &trial, &mut rt, &mut rep) {
+                let tn = free_norm(&rt, &is_fixed);
+                if tn.is_finite() && tn <= (1.0 - 1e-4 * step) * rn {
+                    u.copy_from_slice(&trial);
+                    std::mem::swap(&mut r, &mut rt);
+                    let ratio = tn / rn;
+                    rn = tn;
+                    accepted = true;
+                    // Eisenstat-Walker (choice 2), bounded
+                    forcing = (0.9 * ratio * ratio).clamp(1e-6, options.forcing.max(1e-6));
+                    break;
+                }
+            }
+            step *= 0.5;
+        }
+        if !accepted || gm.iterations > options.refactor_after || !gm.converged {
+            factor(problem, u, linear, k, &is_fixed, &mut rep)?;
+        }
+        if !accepted && step < 0.01 {
+            // one more chance with the fresh factorisation; give up if it failed before
+            if rep.residuals.len() >= 2 && rep.residuals[rep.residuals.len() - 2] <= rn {
+                break;
+            }
+        }
+    }
+    rep.newton = rep.residuals.len();
+    rep.residuals.push(rn);
+    let converged = rn <= options.tolerance * reference;
+    rep.converged = converged;
+    if converged {
+        Ok(rep)
+    } else {
+        Err(NkError::NotConverged {
+            iterations: rep.newton,
+            report: rep,
+        })
+    }
+}

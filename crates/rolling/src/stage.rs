@@ -1,0 +1,453 @@
+//! The `tire-roll steady` stage: a typed [`Config`] (SI numbers, paths) and one [`run`] that
+//! reads the footprint (and the tire mesh it names), the rubber's material and optionally a
+//! temperature field, rolls the tire at the operating points and writes the results.
+//!
+//! Order of the points: free rolling first (the spin at which the axle torque vanishes, which
+//! defines R_e = V / omega_free), then the slip ratios at alpha = 0 (omega = omega_free (1 -
+//! kappa)), then the slip angles at free-rolling spin, each continued from the last solution.
+
+use crate::drive::Drive;
+use crate::newton_krylov::{self, NkError, Report};
+use crate::problem::{Rolling, Rubber};
+use crate::steady::{figures, free_rolling, PointFigures, Solver};
+use roadgrip_fem::material::{NeoHooke, Viscoelastic};
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_state::footprint::Footprint;
+use roadgrip_state::material::Material;
+use roadgrip_state::provenance::ProvenanceBuilder;
+use roadgrip_state::rolling::{OperatingPoint, PointResult, Rolling as RollingState};
+use roadgrip_state::summary::Summary;
+use roadgrip_state::temperature::Temperature;
+use roadgrip_state::tire_mesh::TireMesh;
+use roadgrip_state::{read_document, write_document, Document, InputFile, RunOutcome, StateError};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The temperature of the rubber.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RubberTemperature {
+    /// The footprint's temperature.
+    Footprint,
+    /// One temperature, degC.
+    Uniform(f64),
+    /// Per cross-section cell, from a `temperature` state (tire-heat).
+    Field(PathBuf),
+}
+
+/// Everything a steady-rolling run needs (SI).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Config {
+    pub footprint: PathBuf,
+    pub material: PathBuf,
+    pub speed_m_s: f64,
+    pub mu: f64,
+    pub slip_ratios: Vec<f64>,
+    pub slip_angles_deg: Vec<f64>,
+    pub temperature: RubberTemperature,
+    /// Tangential stick penalty per unit area, Pa/m.
+    pub stick_stiffness_pa_m: f64,
+    /// Roll the rubber elastic (its long-term modulus, no dashpots): a check of the mechanics.
+    pub elastic: bool,
+    pub options: newton_krylov::Options,
+    pub quiet: bool,
+}
+
+impl Config {
+    /// A free-rolling run at `speed_m_s` with interface friction `mu`.
+    pub fn new(footprint: PathBuf, material: PathBuf, speed_m_s: f64, mu: f64) -> Self {
+        Config {
+            footprint,
+            material,
+            speed_m_s,
+            mu,
+            slip_ratios: vec![],
+            slip_angles_deg: vec![],
+            temperature: RubberTemperature::Footprint,
+            stick_stiffness_pa_m: DEFAULT_STICK_STIFFNESS_PA_M,
+            elastic: false,
+            options: newton_krylov::Options::default(),
+            quiet: false,
+        }
+    }
+
+    /// Refuse impossible inputs before any work.
+    pub fn validate(&self) -> Result<(), Error> {
+        let bad = |field: &str, msg: String| Err(Error::Input(format!("{field}: {msg}")));
+        if !(self.speed_m_s > 0.0 && self.speed_m_s.is_finite()) {
+            return bad("--speed", format!("{} m/s: the speed must be > 0", self.speed_m_s));
+        }
+        if !(self.mu >= 0.0 && self.mu.is_finite()) {
+            return bad("--mu", format!("{}: the friction coefficient must be >= 0", self.mu));
+        }
+        if let Some(k) = self
+            .slip_ratios
+            .iter()
+            .find(|k| !(-1.0..=1.0).contains(*k) || k.abs() >= 1.0 - 1e-9)
+        {
+            return bad(
+                "--slip-ratios",
+                format!("{k}: a slip ratio lies in (-1, 1) (1 is a locked wheel, which does not roll)"),
+            );
+        }
+        if let Some(a) = self.slip_angles_deg.iter().find(|a| !(a.abs() <= 45.0)) {
+            return bad("--slip-angles", format!("{a} deg: a slip angle lies within +-45 deg"));
+        }
+        if !(self.stick_stiffness_pa_m > 0.0 && self.stick_stiffness_pa_m.is_finite()) {
+            return bad("--stick-stiffness", "must be > 0 Pa/m".into());
+        }
+        if let RubberTemperature::Uniform(t) = self.temperature {
+            if !(t > -273.15 && t < 300.0) {
+                return bad("--temperature", format!("{t} C is not a rubber temperature"));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Default stick penalty: ten times the shear stiffness G/h of a 10 mm tread of 1 MPa rubber,
+/// so the elastic stick adds a tenth to the tread's own compliance (0.2 mm of elastic slip at
+/// mu p = 200 kPa).
+pub const DEFAULT_STICK_STIFFNESS_PA_M: f64 = 1.0e9;
+
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error(transparent)]
+    State(#[from] StateError),
+    #[error("{0}")]
+    Input(String),
+    #[error("{0}")]
+    Model(String),
+    #[error("{what}; the rolling state records the failure in {state}")]
+    Solve { what: String, state: String },
+    #[error("interrupted; the rolling state records it in {0}")]
+    Interrupted(String),
+}
+
+/// The rolling model's inputs, read and checked.
+struct Inputs {
+    footprint: Footprint,
+    mesh: TireMesh,
+    mesh_path: PathBuf,
+    material: Material,
+    /// Temperature per 3D element, degC.
+    element_temperature_c: Vec<f64>,
+    warnings: Vec<String>,
+}
+
+fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Error> {
+    let fp: Document<Footprint> = read_document(&cfg.footprint)?;
+    fp.payload.validate(&cfg.footprint.display().to_string())?;
+    prov.input(InputFile::hash(&cfg.footprint)?);
+    let dir = cfg.footprint.parent().unwrap_or(Path::new("."));
+    let mesh_path = dir.join(&fp.payload.mesh_file);
+    let mesh: Document<TireMesh> = read_document(&mesh_path)?;
+    mesh.payload.validate(&mesh_path.display().to_string())?;
+    prov.input(InputFile::hash(&mesh_path)?);
+    let mat: Document<Material> = read_document(&cfg.material)?;
+    mat.payload.validate(&cfg.material.display().to_string())?;
+    prov.input(InputFile::hash(&cfg.material)?);
+    let m3 = mesh.payload.mesh3d.as_ref().ok_or_else(|| {
+        Error::Input(format!("{}: the tire mesh has no 3D mesh", mesh_path.display()))
+    })?;
+    if fp.payload.deformed_nodes_m.len() != m3.nodes.len() {
+        return Err(Error::Input(format!(
+            "{}: {} deformed nodes, but its mesh {} has {}: a footprint of another mesh",
+            cfg.footprint.display(),
+            fp.payload.deformed_nodes_m.len(),
+            mesh_path.display(),
+            m3.nodes.len()
+        )));
+    }
+    if fp.payload.tire != mesh.payload.name {
+        return Err(Error::Input(format!(
+            "{}: the footprint is of tire '{}' but its mesh is of '{}'",
+            cfg.footprint.display(),
+            fp.payload.tire,
+            mesh.payload.name
+        )));
+    }
+    let mut warnings = Vec::new();
+    let t_fp = fp.payload.temperature_c;
+    let g_fp = fp.payload.rubber_shear_modulus_pa;
+    let g_mat = mat.payload.relaxation_at(fp.payload.loading_time_s, t_fp);
+    if (g_mat - g_fp).abs() > 0.05 * g_fp {
+        warnings.push(format!(
+            "the footprint's rubber (G = {:.3} MPa) is not the material's G({} s, {} C) = {:.3} MPa: \
+             the static state is only the starting guess",
+            g_fp * 1e-6,
+            fp.payload.loading_time_s,
+            t_fp,
+            g_mat * 1e-6
+        ));
+    }
+    let n_el = m3.cells.len();
+    let element_temperature_c = match &cfg.temperature {
+        RubberTemperature::Footprint => vec![t_fp; n_el],
+        RubberTemperature::Uniform(t) => vec![*t; n_el],
+        RubberTemperature::Field(path) => {
+            let t: Document<Temperature> = read_document(path)?;
+            prov.input(InputFile::hash(path)?);
+            let cells = &t.payload.element_temperature_c;
+            if cells.len() != mesh.payload.mesh2d.cells.len() {
+                return Err(Error::Input(format!(
+                    "{}: element_temperature_c has {} values, the mesh's section has {} cells",
+                    path.display(),
+                    cells.len(),
+                    mesh.payload.mesh2d.cells.len()
+                )));
+            }
+            let section = crate::section::section_cells(&mesh.payload)
+                .map_err(|e| Error::Input(format!("{}: {e}", mesh_path.display())))?;
+            section.iter().map(|&c| cells[c as usize]).collect()
+        }
+    };
+    Ok(Inputs {
+        footprint: fp.payload,
+        mesh: mesh.payload,
+        mesh_path,
+        material: mat.payload,
+        element_temperature_c,
+        warnings,
+    })
+}
+
+fn point_result(
+    drive: &Drive,
+    slip_ratio: f64,
+    temperature_c: f64,
+    f: &PointFigures,
+    rep: &Report,
+) -> PointResult {
+    let lost = f.energy.viscous_w + f.energy.friction_w;
+    PointResult {
+        operating: OperatingPoint {
+            speed_m_s: drive.speed_m_s,
+            omega_rad_s: drive.omega_rad_s,
+            slip_ratio,
+            slip_angle_deg: drive.slip_angle_rad.to_degrees(),
+            load_n: drive.load_n,
+            inflation_pa: drive.pressure_pa,
+            mu: drive.mu,
+            temperature_c,
+        },
+        wrench: f.wrench,
+        axle_torque_nm: f.axle_torque_nm,
+        rolling_resistance_n: lost / drive.speed_m_s,
+        energy: f.energy,
+        loaded_radius_m: f.loaded_radius_m,
+        newton_iterations: rep.newton,
+        converged: rep.converged,
+    }
+}
+
+/// Run the stage: write `rolling.ron`, `operating_points.csv`, `summary.csv`, plots and VTU
+/// into `out`.
+pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
+    let start = Instant::now();
+    cfg.validate()?;
+    let mut prov = ProvenanceBuilder::new("tire-roll steady", env!("CARGO_PKG_VERSION"));
+    prov.parameter("speed_m_s", cfg.speed_m_s)
+        .parameter("mu", cfg.mu)
+        .parameter("slip_ratios", format!("{:?}", cfg.slip_ratios))
+        .parameter("slip_angles_deg", format!("{:?}", cfg.slip_angles_deg))
+        .parameter("stick_stiffness_pa_m", cfg.stick_stiffness_pa_m)
+        .parameter("elastic", cfg.elastic);
+    let inp = read_inputs(cfg, &mut prov)?;
+    for w in &inp.warnings {
+        eprintln!("tire-roll: warning: {w}");
+    }
+    std::fs::create_dir_all(out).map_err(|source| StateError::Io {
+        path: out.to_path_buf(),
+        action: "create",
+        source,
+    })?;
+    let fp = &inp.footprint;
+    let rubber0 = NeoHooke {
+        g: fp.rubber_shear_modulus_pa,
+        k: fp.rubber_bulk_modulus_pa,
+    };
+    let mats = TireMaterials::from_mesh(&inp.mesh, rubber0);
+    let tm = TireModel::build(&inp.mesh, &mats, &inp.mesh_path.display().to_string())?;
+    let t_mean = inp.element_temperature_c.iter().sum::<f64>() / inp.element_temperature_c.len() as f64;
+    let law = Viscoelastic::from_material(&inp.material, t_mean)
+        .map_err(|e| Error::Input(format!("{}: {e}", cfg.material.display())))?;
+    let rubber = if cfg.elastic {
+        Rubber::Elastic(NeoHooke::from_g_nu(
+            inp.material.g_inf_pa,
+            inp.material.poisson.value,
+        ))
+    } else {
+        let mut a_t = Vec::with_capacity(inp.element_temperature_c.len());
+        for &t in &inp.element_temperature_c {
+            a_t.push(
+                law.shift_factor(t)
+                    .map_err(|e| Error::Input(format!("{}: {e}", cfg.material.display())))?,
+            );
+        }
+        Rubber::Viscoelastic { law: &law, a_t }
+    };
+    let m = &tm.model;
+    let r_free = fp.inflated_radius_m;
+    let deflection = fp.result.deflection_m;
+    let drive = Drive {
+        speed_m_s: cfg.speed_m_s,
+        omega_rad_s: cfg.speed_m_s / (r_free - deflection / 3.0),
+        slip_angle_rad: 0.0,
+        load_n: fp.result.load_n,
+        pressure_pa: fp.inflation_pa,
+        mu: cfg.mu,
+        stick_stiffness_pa_m: cfg.stick_stiffness_pa_m,
+    };
+    let mut problem = Rolling::new(m, rubber, inp.material.density_kg_m3.value, drive)
+        .map_err(|e| Error::Model(e.to_string()))?;
+    let mut u = vec![0.0; m.n_dofs()];
+    for (i, (x, x0)) in fp.deformed_nodes_m.iter().zip(&m.nodes).enumerate() {
+        for c in 0..3 {
+            u[3 * i + c] = x[c] - x0[c];
+        }
+    }
+    let road = problem.road_dof().ok_or_else(|| Error::Model("the tire model has no road".into()))?;
+    u[road] = -fp.result.loaded_radius_m - m.contact.as_ref().map_or(0.0, |c| c.road.z0_m());
+    let mut solver = Solver::new(&problem, cfg.options.clone()).map_err(Error::Model)?;
+    let quiet = cfg.quiet;
+    let say = |msg: String| {
+        if !quiet {
+            eprintln!("tire-roll: {msg}");
+        }
+    };
+    let state_path = out.join("rolling.ron");
+    let mut points: Vec<PointResult> = Vec::new();
+    let mut reports: Vec<Report> = Vec::new();
+    let fail = |what: String, points: &[PointResult], outcome: RunOutcome| -> Error {
+        let _ = write_failed(&state_path, &prov, &inp, points, &what, outcome.clone());
+        match outcome {
+            RunOutcome::Interrupted { .. } => Error::Interrupted(state_path.display().to_string()),
+            _ => Error::Solve {
+                what,
+                state: state_path.display().to_string(),
+            },
+        }
+    };
+    // free rolling
+    let mut secant: Vec<(f64, f64)> = Vec::new();
+    let free = free_rolling(&mut problem, &mut solver, &mut u, drive.omega_rad_s, |w, f, rep| {
+        secant.push((w, f.wrench.fx_n));
+        say(format!(
+            "omega {w:.4} rad/s: axle torque {:.3} N m, Fx {:.2} N, {} corrections ({} J-products)",
+            f.axle_torque_nm, f.wrench.fx_n, rep.newton, rep.krylov
+        ));
+    });
+    let (omega_free, free_fig, free_reps) = match free {
+        Ok(v) => v,
+        Err(e) => {
+            let outcome = if roadgrip_state::interrupt::interrupted() {
+                RunOutcome::Interrupted {
+                    at: "free rolling".into(),
+                }
+            } else {
+                RunOutcome::Failed { message: e.clone() }
+            };
+            return Err(fail(format!("free rolling: {e}"), &points, outcome));
+        }
+    };
+    let last_rep = free_reps.last().cloned().unwrap_or_default();
+    reports.extend(free_reps);
+    problem.drive.omega_rad_s = omega_free;
+    points.push(point_result(&problem.drive, 0.0, t_mean, &free_fig, &last_rep));
+    // the sweeps
+    let mut plan: Vec<(f64, f64)> = cfg.slip_ratios.iter().map(|&k| (k, 0.0)).collect();
+    plan.extend(cfg.slip_angles_deg.iter().map(|&a| (0.0, a)));
+    for (kappa, alpha_deg) in plan {
+        problem.drive.omega_rad_s = omega_free * (1.0 - kappa);
+        problem.drive.slip_angle_rad = alpha_deg.to_radians();
+        match solver.solve(&mut problem, &mut u) {
+            Ok(rep) => {
+                let f = figures(&mut problem, &u).map_err(Error::Model)?;
+                say(format!(
+                    "kappa {kappa:.4}, alpha {alpha_deg:.2} deg: Fx {:.1} N, Fy {:.1} N, Fz {:.1} N ({} corrections)",
+                    f.wrench.fx_n, f.wrench.fy_n, f.wrench.fz_n, rep.newton
+                ));
+                points.push(point_result(&problem.drive, kappa, t_mean, &f, &rep));
+                reports.push(rep);
+            }
+            Err(e) => {
+                let outcome = match &e {
+                    NkError::Interrupted(_) => RunOutcome::Interrupted {
+                        at: format!("kappa = {kappa}, alpha = {alpha_deg} deg"),
+                    },
+                    other => RunOutcome::Failed {
+                        message: other.to_string(),
+                    },
+                };
+                let what = format!("the point kappa = {kappa}, alpha = {alpha_deg} deg: {e}");
+                return Err(fail(what, &points, outcome));
+            }
+        }
+    }
+    let slip_stiffness = crate::output::slip_stiffness(&secant, omega_free);
+    let section = crate::section::section_cells(&inp.mesh)
+        .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
+    let state = crate::output::state(
+        &inp.footprint,
+        &inp.mesh_path.display().to_string(),
+        &inp.material,
+        &section,
+        &problem,
+        &u,
+        &points,
+        omega_free,
+    );
+    let doc = Document::new(state, prov.finish(RunOutcome::Completed));
+    Ok(crate::output::write_all(
+        out,
+        &problem,
+        &doc,
+        &reports,
+        slip_stiffness,
+        solver.analyse_s,
+        start,
+    )?)
+}
+
+fn write_failed(
+    path: &Path,
+    prov: &ProvenanceBuilder,
+    inp: &Inputs,
+    points: &[PointResult],
+    what: &str,
+    outcome: RunOutcome,
+) -> Result<(), StateError> {
+    let state = RollingState {
+        tire: inp.footprint.tire.clone(),
+        mesh_file: inp.mesh_path.display().to_string(),
+        material: inp.material.name.clone(),
+        result: points.last().cloned().unwrap_or_else(|| PointResult {
+            operating: OperatingPoint {
+                speed_m_s: 0.0,
+                omega_rad_s: 0.0,
+                slip_ratio: 0.0,
+                slip_angle_deg: 0.0,
+                load_n: inp.footprint.result.load_n,
+                inflation_pa: inp.footprint.inflation_pa,
+                mu: 0.0,
+                temperature_c: inp.footprint.temperature_c,
+            },
+            wrench: Default::default(),
+            axle_torque_nm: 0.0,
+            rolling_resistance_n: 0.0,
+            energy: Default::default(),
+            loaded_radius_m: 0.0,
+            newton_iterations: 0,
+            converged: false,
+        }),
+        points: points.to_vec(),
+        free_rolling_omega_rad_s: None,
+        effective_rolling_radius_m: None,
+        element_energy_per_revolution_j: vec![],
+        rings: vec![],
+        contact: vec![],
+        deformed_nodes_m: vec![],
+        definitions: format!("the run did not finish: {what}"),
+    };
+    write_document(path, &Document::new(state, prov.finish(outcome)))
+}

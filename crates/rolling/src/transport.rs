@@ -1,0 +1,193 @@
+//! Transport of the viscoelastic history along the streamlines (steady-state rolling).
+//!
+//! Along a streamline a material point goes from point j-1 to point j in dt_j = dphi_j /
+//! omega, its history carried into the frame of point j by the rotation about the axle
+//! ([`crate::points::flow_rotation`]); at point j the rubber's recursive update
+//! (`roadgrip_fem::material::prony`) gives
+//!
+//! h_k,j = e_k,j R h_k,j-1 R^T + gamma_k c_k,j (S_0,j - R S_0,j-1 R^T).
+//!
+//! The streamline is closed, so the history is periodic. The recursion is linear in h: a sweep
+//! from h = 0 ends with B_k, the exact periodic value at the last point is B_k / (1 - A_k) with
+//! A_k = prod_j e_k,j = exp(-T_rev / tau_k(T)) (the rotations compose to the identity), and a
+//! second sweep from it gives the periodic history at every point. What each point needs is
+//! the history of its upstream point carried into its frame: the `prev` block the continuum
+//! kernel updates from.
+
+use crate::points::{flow_rotation, point_deformation, PointStreams};
+use rayon::prelude::*;
+use roadgrip_fem::material::{
+    rotate_history, Constitutive, PointStress, Viscoelastic, ViscoelasticStep,
+};
+use roadgrip_fem::solid::tensor::M3;
+
+/// The per-point step coefficients of one operating point: a table of distinct steps and the
+/// index of each point's.
+pub struct PointSteps<'m> {
+    pub steps: Vec<ViscoelasticStep<'m>>,
+    /// Per point: index into `steps`.
+    pub of_point: Vec<u32>,
+    /// Per point: the shift factor a_T of its element's temperature.
+    pub a_t: Vec<f64>,
+    /// Per streamline: 1 - A_k, A_k = exp(-T_rev / (a_T tau_k)), for each Prony term.
+    pub ring_loss: Vec<Vec<f64>>,
+}
+
+impl<'m> PointSteps<'m> {
+    /// The steps of `streams` at spin `omega` (rad/s) with shift factor `a_t(element)`; a ring
+    /// must have one temperature (the thermal field is axisymmetric).
+    pub fn new(
+        mat: &'m Viscoelastic,
+        streams: &PointStreams,
+        omega: f64,
+        a_t: impl Fn(usize) -> f64,
+    ) -> Self {
+        let n = streams.n_points();
+        let mut steps: Vec<ViscoelasticStep<'m>> = Vec::new();
+        let mut keys: std::collections::HashMap<(u64, u64), u32> = Default::default();
+        let mut of_point = Vec::with_capacity(n);
+        let mut a_of = Vec::with_capacity(n);
+        let mut ring_loss = Vec::with_capacity(streams.n_streams());
+        for s in 0..streams.n_streams() {
+            let range = streams.stream_ptr[s]..streams.stream_ptr[s + 1];
+            let a_ring = a_t(streams.element[range.start] as usize);
+            let mut time = 0.0;
+            for p in range {
+                let a = a_t(streams.element[p] as usize);
+                debug_assert!((a - a_ring).abs() <= 1e-9 * a_ring, "one temperature per ring");
+                let dt = streams.dphi[p] / omega;
+                time += dt;
+                let key = (dt.to_bits(), a.to_bits());
+                let id = *keys.entry(key).or_insert_with(|| {
+                    steps.push(mat.step_shifted(dt, a));
+                    (steps.len() - 1) as u32
+                });
+                of_point.push(id);
+                a_of.push(a);
+            }
+            ring_loss.push(
+                (0..mat.terms())
+                    .map(|k| -(-time / (a_ring * mat.relaxation_time_s(k))).exp_m1())
+                    .collect(),
+            );
+        }
+        PointSteps {
+            steps,
+            of_point,
+            a_t: a_of,
+            ring_loss,
+        }
+    }
+}
+
+/// The law of one element's Gauss points: each point's own step (the time from its upstream
+/// point differs between the two layers of an element).
+pub struct ElementSteps<'a, 'm> {
+    pub law: &'a Viscoelastic,
+    pub steps: &'a PointSteps<'m>,
+    /// The element's points (ids in the streams), in Gauss order.
+    pub points: &'a [u32],
+}
+
+impl Constitutive for ElementSteps<'_, '_> {
+    fn bulk_modulus(&self) -> f64 {
+        self.law.k
+    }
+    fn history_len(&self) -> usize {
+        self.law.history_len()
+    }
+    fn update(&self, q: usize, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress {
+        let p = self.points[q] as usize;
+        self.steps.steps[self.steps.of_point[p] as usize].update(q, f, prev, next)
+    }
+}
+
+/// The periodic upstream history of every point, and each point's dashpot power.
+pub struct Transported {
+    /// History values per point (`history_len` each, point-major): the upstream point's history
+    /// in this point's frame.
+    pub prev: Vec<f64>,
+    /// Dashpot dissipation at each point, D w0 (W).
+    pub power_w: Vec<f64>,
+}
+
+/// Sweep every streamline twice (see the module) for the displacements `u` (3 per node):
+/// `element_nodes(e)` gives an element's node ids, `nodes` the reference coordinates.
+pub fn transport<'a>(
+    mat: &Viscoelastic,
+    steps: &PointSteps<'_>,
+    streams: &PointStreams,
+    nodes: &[[f64; 3]],
+    element_nodes: impl Fn(usize) -> &'a [u32] + Sync,
+    u: &[f64],
+    out: &mut Transported,
+) {
+    let hl = mat.history_len();
+    let n = streams.n_points();
+    out.prev.resize(n * hl, 0.0);
+    out.power_w.resize(n, 0.0);
+    // split the outputs into per-streamline slices (streamlines are contiguous)
+    let mut prev_parts = Vec::with_capacity(streams.n_streams());
+    let mut power_parts = Vec::with_capacity(streams.n_streams());
+    let (mut prev_rest, mut power_rest) = (&mut out.prev[..], &mut out.power_w[..]);
+    for s in 0..streams.n_streams() {
+        let len = streams.stream_ptr[s + 1] - streams.stream_ptr[s];
+        let (a, b) = prev_rest.split_at_mut(len * hl);
+        let (c, d) = power_rest.split_at_mut(len);
+        prev_parts.push(a);
+        power_parts.push(c);
+        prev_rest = b;
+        power_rest = d;
+    }
+    let deformation = |p: usize| -> (M3, f64) {
+        let e = streams.element[p] as usize;
+        let ids = element_nodes(e);
+        let mut x0 = [[0.0; 3]; 8];
+        let mut ue = [[0.0; 3]; 8];
+        for (a, &id) in ids.iter().enumerate() {
+            let id = id as usize;
+            x0[a] = nodes[id];
+            ue[a] = [u[3 * id], u[3 * id + 1], u[3 * id + 2]];
+        }
+        let m = ids.len();
+        point_deformation(&x0[..m], &ue[..m], streams.gauss[p] as usize)
+            .expect("reference elements were checked when the model was built")
+    };
+    prev_parts
+        .into_par_iter()
+        .zip(power_parts)
+        .enumerate()
+        .for_each(|(s, (prev, power))| {
+            let start = streams.stream_ptr[s];
+            let m = power.len();
+            let mut cur = vec![0.0; hl];
+            let mut next = vec![0.0; hl];
+            let fs: Vec<(M3, f64)> = (0..m).map(|j| deformation(start + j)).collect();
+            // S_0 at the last point: any history gives it (the update writes S_0 first)
+            let last = start + m - 1;
+            steps.steps[steps.of_point[last] as usize].update(0, &fs[m - 1].0, &cur, &mut next);
+            cur[..6].copy_from_slice(&next[..6]);
+            cur[6..].iter_mut().for_each(|v| *v = 0.0);
+            for pass in 0..2 {
+                for j in 0..m {
+                    let p = start + j;
+                    rotate_history(&mut cur, &flow_rotation(streams.dphi[p]));
+                    if pass == 1 {
+                        prev[j * hl..(j + 1) * hl].copy_from_slice(&cur);
+                    }
+                    steps.steps[steps.of_point[p] as usize].update(0, &fs[j].0, &cur, &mut next);
+                    if pass == 1 {
+                        power[j] = mat.dissipation_rate(steps.a_t[p], &next) * fs[j].1;
+                    }
+                    std::mem::swap(&mut cur, &mut next);
+                }
+                if pass == 0 {
+                    // the periodic history at the last point: B_k / (1 - A_k)
+                    for (k, loss) in steps.ring_loss[s].iter().enumerate() {
+                        let scale = 1.0 / loss;
+                        cur[6 * (1 + k)..6 * (2 + k)].iter_mut().for_each(|v| *v *= scale);
+                    }
+                }
+            }
+        });
+}

@@ -1,0 +1,183 @@
+//! Verification of steady rolling on the toy tire (a small revolved arch with cords):
+//! - the elastic tire rolling at vanishing speed on a frictionless road is the static
+//!   footprint (same deflection, contact force and displacements);
+//! - the elastic tire rolling at speed on a frictionless road needs no axle torque and
+//!   dissipates nothing (energy balance);
+//! - the viscoelastic tire at free rolling: the power the road puts in, -Fx V, equals the
+//!   dashpot and friction power within 2 % (the rolling resistance is real).
+
+use roadgrip_fem::material::{NeoHooke, Viscoelastic};
+use roadgrip_mechanics::load_path::{RoadControl as Road, Solver as StaticSolver, Target};
+use roadgrip_mechanics::newton::Options as StaticOptions;
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_mechanics::toy::ToyTire;
+use roadgrip_rolling::drive::Drive;
+use roadgrip_rolling::newton_krylov::Options;
+use roadgrip_rolling::problem::{Rolling, Rubber};
+use roadgrip_rolling::steady::{figures, free_rolling, Solver};
+use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+
+const LOAD_N: f64 = 300.0;
+const PRESSURE_PA: f64 = 2.0e5;
+
+/// The toy tire inflated and pressed on the road with LOAD_N; returns the model and the
+/// static displacements (road dof included).
+fn static_toy(rubber: NeoHooke) -> (TireModel, Vec<f64>) {
+    let mesh = ToyTire::default().mesh();
+    let mats = TireMaterials::from_mesh(&mesh, rubber);
+    let tm = TireModel::build(&mesh, &mats, "toy").unwrap();
+    let u = {
+        let mut s = StaticSolver::new(
+            &tm.model,
+            StaticOptions {
+                initial_increment: 0.5,
+                ..StaticOptions::default()
+            },
+        )
+        .unwrap();
+        let c = tm.model.contact.as_ref().unwrap();
+        s.step(
+            "inflation",
+            Target {
+                pressure: PRESSURE_PA,
+                fixed_scale: 1.0,
+                road: Some(Road::Height(0.0)),
+            },
+        )
+        .unwrap();
+        let lowest = c
+            .nodes
+            .iter()
+            .map(|&n| tm.model.nodes[n as usize][2] + s.u[3 * n as usize + 2])
+            .fold(f64::INFINITY, f64::min);
+        s.step(
+            "touch",
+            Target {
+                pressure: PRESSURE_PA,
+                fixed_scale: 1.0,
+                road: Some(Road::Height(lowest + 1e-5 - c.road.z0_m())),
+            },
+        )
+        .unwrap();
+        s.step(
+            "load",
+            Target {
+                pressure: PRESSURE_PA,
+                fixed_scale: 1.0,
+                road: Some(Road::Force(LOAD_N)),
+            },
+        )
+        .unwrap();
+        s.u.clone()
+    };
+    (tm, u)
+}
+
+fn drive(omega: f64, mu: f64) -> Drive {
+    Drive {
+        speed_m_s: omega * 0.28,
+        omega_rad_s: omega,
+        slip_angle_rad: 0.0,
+        load_n: LOAD_N,
+        pressure_pa: PRESSURE_PA,
+        mu,
+        stick_stiffness_pa_m: 1.0e9,
+    }
+}
+
+#[test]
+fn test_elastic_rolling_at_vanishing_speed_is_the_static_footprint() {
+    let rubber = NeoHooke::from_g_nu(1.9e6, 0.45);
+    let (tm, u_static) = static_toy(rubber);
+    let m = &tm.model;
+    let mut p = Rolling::new(m, Rubber::Elastic(rubber), 1100.0, drive(1e-3, 0.0)).unwrap();
+    let mut solver = Solver::new(&p, Options::default()).unwrap();
+    let mut u = u_static.clone();
+    let rep = solver.solve(&mut p, &mut u).unwrap();
+    // at omega = 1e-3 rad/s the centrifugal load is 1e-6 of the static one: nothing moves
+    let umax = u_static.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    let du = u.iter().zip(&u_static).fold(0.0f64, |a, (x, y)| a.max((x - y).abs()));
+    assert!(du < 1e-4 * umax, "largest change {du:.3e} m of {umax:.3e} m ({rep:?})");
+    let f = figures(&mut p, &u).unwrap();
+    assert!((f.wrench.fz_n - LOAD_N).abs() < 1e-3 * LOAD_N, "Fz {}", f.wrench.fz_n);
+}
+
+#[test]
+fn test_elastic_rolling_on_a_frictionless_road_needs_no_torque_and_dissipates_nothing() {
+    let rubber = NeoHooke::from_g_nu(1.9e6, 0.45);
+    let (tm, u_static) = static_toy(rubber);
+    let mut p = Rolling::new(&tm.model, Rubber::Elastic(rubber), 1100.0, drive(50.0, 0.0)).unwrap();
+    let mut solver = Solver::new(&p, Options::default()).unwrap();
+    let mut u = u_static.clone();
+    solver.solve(&mut p, &mut u).unwrap();
+    let f = figures(&mut p, &u).unwrap();
+    // the torque that the road's load could make with a 1 % fore-aft shift of the patch
+    let scale = LOAD_N * 0.01 * 0.28;
+    assert!(f.axle_torque_nm.abs() < 1e-3 * scale, "T = {} N m", f.axle_torque_nm);
+    assert!(f.wrench.fx_n.abs() < 1e-6 * LOAD_N, "Fx = {} N", f.wrench.fx_n);
+    assert_eq!(f.energy.viscous_w, 0.0);
+    assert!((f.wrench.fz_n - LOAD_N).abs() < 1e-3 * LOAD_N);
+}
+
+/// Thesis Table 2.1's SBR (two Prony terms, WLF at 30 C).
+fn table_2_1() -> Material {
+    let s = |v: f64| Sourced {
+        value: v,
+        source: "thesis Table 2.1".into(),
+    };
+    Material {
+        name: "SBR".into(),
+        g_inf_pa: 1.17e6,
+        terms: vec![
+            PronyTerm {
+                g_pa: 4742623.0,
+                tau_s: 1.74e-6,
+            },
+            PronyTerm {
+                g_pa: 2814458.0,
+                tau_s: 0.005098,
+            },
+        ],
+        wlf: Wlf {
+            c1: 8.86,
+            c2_k: 101.6,
+            t_ref_c: 30.0,
+        },
+        poisson: s(0.45),
+        density_kg_m3: s(1200.0),
+        conductivity_w_mk: s(0.25),
+        specific_heat_j_kgk: s(1800.0),
+        fit: FitReport::default(),
+    }
+}
+
+#[test]
+fn test_viscoelastic_free_rolling_power_balance_within_two_percent() {
+    let mat = table_2_1();
+    let law = Viscoelastic::from_material(&mat, 30.0).unwrap();
+    let rubber = NeoHooke::from_g_nu(mat.relaxation_at(0.01, 30.0), 0.45);
+    let (tm, u_static) = static_toy(rubber);
+    let n = tm.model.solids.len();
+    let mut p = Rolling::new(
+        &tm.model,
+        Rubber::Viscoelastic {
+            law: &law,
+            a_t: vec![1.0; n],
+        },
+        1200.0,
+        drive(40.0, 0.8),
+    )
+    .unwrap();
+    let mut solver = Solver::new(&p, Options::default()).unwrap();
+    let mut u = u_static.clone();
+    let omega0 = 40.0;
+    let (omega, f, _) = free_rolling(&mut p, &mut solver, &mut u, omega0, |w, f, r| {
+        eprintln!("omega {w}: T {} N m, Fx {} N, {} corrections, {} products", f.axle_torque_nm, f.wrench.fx_n, r.newton, r.krylov)
+    })
+    .unwrap();
+    eprintln!("free rolling at {omega} rad/s: {f:?}");
+    assert!(f.energy.viscous_w > 0.0);
+    // free rolling: the rolling resistance pulls back
+    assert!(f.wrench.fx_n < 0.0);
+    assert!(f.energy.relative_error.abs() < 0.02, "{:?}", f.energy);
+}

@@ -1,0 +1,183 @@
+//! `roadgrip.rolling`: the tire rolling steadily at an operating point (steady-state transport,
+//! thesis 4.2.1.1), what the dissipation, transient-rolling and coupling stages start from.
+//!
+//! Frame: the axle frame of the tire mesh (x forward, y along the axle, z up, axle at the
+//! origin, road below). Conventions (SAE J670 axes with the thesis' slip ratio): forces and
+//! moments act on the tire from the road, about the wheel centre; Fx > 0 forward (traction),
+//! Fy along +y, Fz > 0 upward (the wheel load); My is the moment about the axle (rolling
+//! resistance moment < 0 for a tire rolling forward); the slip ratio is kappa = (V - omega R_e)
+//! / V (thesis eq. 7.89: > 0 braking, < 0 traction) with R_e the free-rolling radius; the slip
+//! angle alpha turns the road velocity about z (the road moves at -V (cos alpha, sin alpha, 0)
+//! past the axle). Energy per revolution is the work lost in the Maxwell dashpots of the rubber
+//! during one turn of the material through the mesh (thesis eq. 4.36-4.39).
+
+use crate::{StateError, StateKind};
+use serde::{Deserialize, Serialize};
+
+/// Where the tire is driven.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OperatingPoint {
+    pub speed_m_s: f64,
+    pub omega_rad_s: f64,
+    pub slip_ratio: f64,
+    pub slip_angle_deg: f64,
+    /// Vertical wheel load held by the solver, N.
+    pub load_n: f64,
+    pub inflation_pa: f64,
+    /// Interface (Coulomb) friction coefficient of the road contact.
+    pub mu: f64,
+    /// Mean temperature of the rubber, degC (uniform, or the mean of per-element values).
+    pub temperature_c: f64,
+}
+
+/// Forces (N) and moments (N m) on the tire from the road, about the wheel centre.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct Wrench {
+    pub fx_n: f64,
+    pub fy_n: f64,
+    pub fz_n: f64,
+    pub mx_nm: f64,
+    pub my_nm: f64,
+    pub mz_nm: f64,
+}
+
+/// The power balance of a steady-rolling point, W.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+pub struct EnergyBalance {
+    /// Power the road and the axle put into the tire: T omega + F . v_road terms, W.
+    pub input_w: f64,
+    /// Dashpot dissipation summed over the elements, W.
+    pub viscous_w: f64,
+    /// Frictional power at the contact, mu p |v_slip| summed, W.
+    pub friction_w: f64,
+    /// (input - viscous - friction) / max(input, viscous + friction).
+    pub relative_error: f64,
+}
+
+/// One operating point of a sweep (a row of `operating_points.csv`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointResult {
+    pub operating: OperatingPoint,
+    pub wrench: Wrench,
+    /// Torque the axle applies to the tire about +y, N m.
+    pub axle_torque_nm: f64,
+    /// Rolling resistance F_RR = dissipated power / V, N.
+    pub rolling_resistance_n: f64,
+    pub energy: EnergyBalance,
+    /// Loaded radius: axle to road, m.
+    pub loaded_radius_m: f64,
+    pub newton_iterations: usize,
+    pub converged: bool,
+}
+
+/// The state of one contact node at the solution.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactNode {
+    pub node: u32,
+    /// Deformed position, m.
+    pub position_m: [f64; 3],
+    pub pressure_pa: f64,
+    /// Tangential traction on the tire (x, y), Pa.
+    pub shear_pa: [f64; 2],
+    /// Slip velocity of the tread against the road (x, y), m/s.
+    pub slip_velocity_m_s: [f64; 2],
+    pub sticking: bool,
+}
+
+/// The energy one ring of elements (a cross-section cell revolved) loses per revolution.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RingLoss {
+    /// The cross-section cell (index into `mesh2d.cells`).
+    pub section_cell: u32,
+    /// Dashpot energy lost per revolution over the whole ring, J.
+    pub energy_per_revolution_j: f64,
+    /// The strain cycle the ring sees: the von Mises equivalent of the Green-Lagrange strain
+    /// at the ring's elements in flow order, one value per element.
+    pub strain_cycle: Vec<f64>,
+}
+
+/// The steady-rolling document (the last point of a sweep; `points` holds all).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Rolling {
+    pub tire: String,
+    /// The tire mesh the element numbers refer to, relative to this file's directory (or
+    /// absolute).
+    pub mesh_file: String,
+    /// Name of the rubber's `material` document.
+    pub material: String,
+    pub result: PointResult,
+    pub points: Vec<PointResult>,
+    /// Free-rolling angular velocity at the speed of the sweep, rad/s (if it was found).
+    pub free_rolling_omega_rad_s: Option<f64>,
+    /// Effective rolling radius V / omega_free, m.
+    pub effective_rolling_radius_m: Option<f64>,
+    /// Dashpot energy lost per revolution by each 3D element of the mesh, J.
+    pub element_energy_per_revolution_j: Vec<f64>,
+    /// Per ring of elements (cross-section cell), the loss and the strain cycle.
+    pub rings: Vec<RingLoss>,
+    pub contact: Vec<ContactNode>,
+    /// Deformed node positions in the axle frame (same numbering as the mesh), m. The material
+    /// velocity follows as omega dx/dphi along the rings; the viscoelastic history is a
+    /// function of this field (the transport along the rings rebuilds it).
+    pub deformed_nodes_m: Vec<[f64; 3]>,
+    /// Definitions of the reported quantities, stated with the numbers.
+    pub definitions: String,
+}
+
+impl StateKind for Rolling {
+    const SCHEMA: &'static str = "roadgrip.rolling";
+    const VERSION: u32 = 1;
+}
+
+impl Rolling {
+    /// Rolling-resistance coefficient F_RR / Fz of the last point.
+    pub fn rolling_resistance_coefficient(&self) -> f64 {
+        self.result.rolling_resistance_n / self.result.wrench.fz_n
+    }
+
+    /// Time of one revolution of the material through the mesh, s.
+    pub fn revolution_time_s(&self) -> f64 {
+        std::f64::consts::TAU / self.result.operating.omega_rad_s
+    }
+
+    /// Check sizes and physical sense; `context` names the file.
+    pub fn validate(&self, context: &str) -> Result<(), StateError> {
+        let op = &self.result.operating;
+        if !(op.speed_m_s > 0.0 && op.omega_rad_s > 0.0) {
+            return Err(StateError::invalid(
+                context,
+                "result.operating",
+                "speed_m_s and omega_rad_s must be > 0 (a tire rolling forward)",
+            ));
+        }
+        if !(-1.0..=1.0).contains(&op.slip_ratio) || !(op.mu >= 0.0) {
+            return Err(StateError::invalid(
+                context,
+                "result.operating",
+                "slip_ratio must lie in [-1, 1] and mu must be >= 0",
+            ));
+        }
+        if let Some(i) = self
+            .element_energy_per_revolution_j
+            .iter()
+            .position(|e| !(e.is_finite() && *e >= -1e-12))
+        {
+            return Err(StateError::invalid(
+                context,
+                format!("element_energy_per_revolution_j[{i}]"),
+                "energies lost must be finite and >= 0",
+            ));
+        }
+        if self.points.is_empty() {
+            return Err(StateError::invalid(context, "points", "holds no operating point"));
+        }
+        Ok(())
+    }
+}
