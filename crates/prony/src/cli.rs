@@ -1,7 +1,8 @@
 //! The command line of `prony-fit` (and of `roadgrip prony-fit`):
 //! `prony-fit INPUT.csv --out DIR [--modulus shear|tensile] [--poisson NU] [--tref C]
-//! [--shift-factors FILE] [--method nnls|staged] [--terms N] [--max-temp C] [--no-plots]`,
-//! and `prony-fit synth --out FILE` that regenerates the synthetic data set.
+//! [--shift-factors FILE] [--method nnls|staged] [--terms N] [--max-terms N] [--wlf-c2 K]
+//! [--max-temp C] [--no-plots]`, and `prony-fit synth --out FILE` / `prony-fit synth-dma --out
+//! FILE` that regenerate the synthetic data sets.
 
 use crate::csv_input::ModulusKind;
 use crate::error::Error;
@@ -9,6 +10,8 @@ use crate::fit::{FitOptions, GInf, Method};
 use crate::outputs::POISSON_TABLE_3_1;
 use crate::stage::{run_stage, Input, Outcome, StageOptions};
 use crate::synth::{synthetic_csv, SynthArgs};
+use crate::synth_dma::{dma_csv, SynthDmaArgs};
+use crate::wlf_fit::C2_RANGE_K;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_state::StateError;
@@ -49,6 +52,12 @@ pub struct Args {
     /// Number of terms of the staged method.
     #[arg(long, default_value_t = 4)]
     pub terms: usize,
+    /// Most Prony terms (nnls method); default: one per decade of the reduced-time window.
+    #[arg(long)]
+    pub max_terms: Option<usize>,
+    /// Fix the WLF c2 (K) instead of fitting it, e.g. where two isotherms cannot determine it.
+    #[arg(long)]
+    pub wlf_c2: Option<String>,
     /// Drop isotherms above this temperature (140, 140C).
     #[arg(long, allow_hyphen_values = true)]
     pub max_temp: Option<String>,
@@ -70,6 +79,8 @@ pub struct Args {
 pub enum Command {
     /// Write the synthetic DSR data set (thesis Table 2.1 terms, stated WLF, seeded noise).
     Synth(SynthArgs),
+    /// Write the DMA-like tensile set through the glass transition (seeded; see synth_dma).
+    SynthDma(SynthDmaArgs),
 }
 
 /// A temperature option: a bare number is degC, else a quantity with unit.
@@ -78,6 +89,25 @@ fn temperature(option: &str, text: &str) -> Result<f64, Error> {
         return Ok(v);
     }
     parse_quantity(text, Dimension::TemperatureC).map_err(|e| Error::option(option, e.to_string()))
+}
+
+/// `--wlf-c2`: a temperature difference in K (`60`, `60K`) inside the physical range.
+fn wlf_c2(text: &str) -> Result<f64, Error> {
+    let t = text.trim();
+    let v: f64 = t
+        .strip_suffix('K')
+        .unwrap_or(t)
+        .trim()
+        .parse()
+        .map_err(|_| Error::option("--wlf-c2", format!("not a number of kelvin: \"{text}\"")))?;
+    let (lo, hi) = C2_RANGE_K;
+    if !(lo..=hi).contains(&v) {
+        return Err(Error::option(
+            "--wlf-c2",
+            format!("must lie in the physical range {lo} .. {hi} K, found {v}"),
+        ));
+    }
+    Ok(v)
 }
 
 impl Args {
@@ -96,6 +126,21 @@ impl Args {
                 format!("must be 1 .. 40, found {}", self.terms),
             ));
         }
+        if let Some(n) = self.max_terms {
+            if n == 0 || n > 40 {
+                return Err(Error::option(
+                    "--max-terms",
+                    format!("must be 1 .. 40, found {n}"),
+                ));
+            }
+            if self.method == Method::Staged && self.terms > n {
+                return Err(Error::option(
+                    "--max-terms",
+                    format!("{n} is below --terms {} of the staged method", self.terms),
+                ));
+            }
+        }
+        let wlf_c2_k = self.wlf_c2.as_deref().map(wlf_c2).transpose()?;
         let g_inf = if self.g_inf.trim() == "regression" {
             GInf::Regression
         } else {
@@ -137,6 +182,12 @@ impl Args {
         if let Some(t) = &self.max_temp {
             parameters.push(("max_temp".into(), t.clone()));
         }
+        if let Some(n) = self.max_terms {
+            parameters.push(("max_terms".into(), n.to_string()));
+        }
+        if let Some(c2) = &self.wlf_c2 {
+            parameters.push(("wlf_c2".into(), c2.clone()));
+        }
         Ok(StageOptions {
             modulus: self.modulus,
             poisson,
@@ -149,6 +200,8 @@ impl Args {
                 g_inf,
                 shift_factors: None,
                 max_temp_c,
+                max_terms: self.max_terms,
+                wlf_c2_k,
             },
             material_name: self.name.clone(),
             plots: !self.no_plots,
@@ -203,19 +256,25 @@ pub fn run_outcome(args: &Args) -> Result<(Outcome, PathBuf), Error> {
 /// Run the command line: the fit (or the synthetic-data generator); returns the headline
 /// results. Prints nothing.
 pub fn run(args: &Args) -> Result<Summary, Error> {
-    if let Some(Command::Synth(s)) = &args.command {
-        return synth(s);
+    match &args.command {
+        Some(Command::Synth(s)) => return synth(s),
+        Some(Command::SynthDma(s)) => return synth_dma(s),
+        None => {}
     }
     Ok(run_outcome(args)?.0.summary)
 }
 
 /// Run and print the one-screen summary (what the binaries do).
 pub fn run_and_print(args: &Args) -> Result<Summary, Error> {
-    if let Some(Command::Synth(s)) = &args.command {
-        let summary = synth(s)?;
+    let written = match &args.command {
+        Some(Command::Synth(s)) => Some(("synth", &s.out, synth(s)?)),
+        Some(Command::SynthDma(s)) => Some(("synth-dma", &s.out, synth_dma(s)?)),
+        None => None,
+    };
+    if let Some((name, out, summary)) = written {
         print!(
-            "prony-fit synth: wrote {}\n{}",
-            s.out.display(),
+            "prony-fit {name}: wrote {}\n{}",
+            out.display(),
             summary.to_screen()
         );
         return Ok(summary);
@@ -232,10 +291,18 @@ fn synth(s: &SynthArgs) -> Result<Summary, Error> {
             "needs --t-step > 0, --t-max >= --t-min, --points >= 2, --noise >= 0",
         ));
     }
-    let text = synthetic_csv(s);
-    roadgrip_state::atomic::write_atomic(&s.out, text.as_bytes())?;
+    write_synthetic(&s.out, &synthetic_csv(s), 1)
+}
+
+fn synth_dma(s: &SynthDmaArgs) -> Result<Summary, Error> {
+    write_synthetic(&s.out, &dma_csv(s.seed), 2)
+}
+
+/// Write a generated data set; `header_rows` is the number of header rows after the comments.
+fn write_synthetic(out: &Path, text: &str, header_rows: usize) -> Result<Summary, Error> {
+    roadgrip_state::atomic::write_atomic(out, text.as_bytes())?;
     let mut summary = Summary::new();
-    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - 1;
+    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - header_rows;
     summary.num("n_points", rows as f64, "-");
     Ok(summary)
 }

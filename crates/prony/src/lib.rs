@@ -10,10 +10,12 @@
 pub mod cards;
 pub mod cli;
 pub mod csv_input;
+pub mod delimited;
 pub mod error;
 pub mod fit;
 pub mod g_inf;
 pub mod grid_fit;
+pub mod grouping;
 pub mod isotherm;
 pub mod joint;
 pub mod lm;
@@ -30,6 +32,7 @@ pub mod shifting;
 pub mod stage;
 pub mod staged;
 pub mod synth;
+pub mod synth_dma;
 pub mod terms;
 pub mod wlf_fit;
 

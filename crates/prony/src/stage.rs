@@ -76,12 +76,14 @@ impl Outcome {
         let e = &self.fit.err_measured;
         let w = &self.fit.err_wlf;
         s.push_str(&format!(
-            "  RMS log10 error (decades)   measured shifts: G' {:.4}  G'' {:.4}  |G*| {:.4}\n",
-            e.rms_storage, e.rms_loss, e.rms_complex
+            "  RMS log10 error (decades), model as written (terms + WLF of material.inp): \
+             storage {:.4}  loss {:.4}  |complex| {:.4}\n",
+            w.rms_storage, w.rms_loss, w.rms_complex
         ));
         s.push_str(&format!(
-            "                              model as written (WLF): G' {:.4}  G'' {:.4}  |G*| {:.4}\n",
-            w.rms_storage, w.rms_loss, w.rms_complex
+            "    the same terms at each isotherm's measured shift:                   \
+             storage {:.4}  loss {:.4}  |complex| {:.4}\n",
+            e.rms_storage, e.rms_loss, e.rms_complex
         ));
         // Per-term notes are the last column of the table above.
         for n in self
@@ -123,13 +125,15 @@ pub fn run_stage(
         prov.input(InputFile::from_bytes(sf.name, sf.text.as_bytes()));
         fit_opts.shift_factors = Some((sf.name.to_string(), read_shift_factors(sf.name, sf.text)?));
     }
-    let fitted = fit(input.name, reading.isotherms, &fit_opts)?;
+    let merges = reading.merges.clone();
+    let fitted = fit(input.name, reading.isotherms, &fit_opts).map_err(|e| e.noting(&merges))?;
     let mut mat = material(
         &fitted,
         &opts.material_name,
         opts.poisson,
         opts.poisson_given,
     );
+    mat.fit.notes.extend(merges);
     if reading.modulus == ModulusKind::Tensile {
         mat.fit.notes.push(format!(
             "tensile moduli converted to shear by G = E / (2 (1 + nu)) with nu = {}",
@@ -186,6 +190,8 @@ pub fn run_scenario(
             g_inf: crate::fit::GInf::Regression,
             shift_factors: None,
             max_temp_c: None,
+            max_terms: None,
+            wlf_c2_k: None,
         },
         material_name: "tread".into(),
         plots: true,

@@ -139,7 +139,14 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
     fp.payload.validate(&cfg.footprint.display().to_string())?;
     prov.input(InputFile::hash(&cfg.footprint)?);
     let dir = cfg.footprint.parent().unwrap_or(Path::new("."));
-    let mesh_path = dir.join(&fp.payload.mesh_file);
+    let mesh_file = fp.payload.mesh_file.as_deref().ok_or_else(|| {
+        Error::Input(format!(
+            "{}: the footprint names no tire mesh (mesh_file): made by a tire-static before \
+             version 2 of the footprint state; rerun tire-static",
+            cfg.footprint.display()
+        ))
+    })?;
+    let mesh_path = dir.join(mesh_file);
     let mesh: Document<TireMesh> = read_document(&mesh_path)?;
     mesh.payload.validate(&mesh_path.display().to_string())?;
     prov.input(InputFile::hash(&mesh_path)?);
@@ -266,7 +273,10 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         g: fp.rubber_shear_modulus_pa,
         k: fp.rubber_bulk_modulus_pa,
     };
-    let mats = TireMaterials::from_mesh(&inp.mesh, rubber0);
+    let mut mats = TireMaterials::from_mesh(&inp.mesh, rubber0);
+    mats.rebar_youngs_pa = fp.rebar_youngs_pa.clone();
+    mats.penalty_pa_m = fp.contact_penalty_pa_m;
+    mats.contact_smoothing_m = fp.contact_smoothing_m;
     let tm = TireModel::build(&inp.mesh, &mats, &inp.mesh_path.display().to_string())?;
     let t_mean = inp.element_temperature_c.iter().sum::<f64>() / inp.element_temperature_c.len() as f64;
     let law = Viscoelastic::from_material(&inp.material, t_mean)

@@ -100,6 +100,9 @@ impl Constitutive for ElementSteps<'_, '_> {
         let p = self.points[q] as usize;
         self.steps.steps[self.steps.of_point[p] as usize].update(q, f, prev, next)
     }
+    fn dissipation_rate(&self, hist: &[f64]) -> f64 {
+        self.law.dissipation_rate(self.steps.a_t[self.points[0] as usize], hist)
+    }
 }
 
 /// The periodic upstream history of every point, and each point's dashpot power.

@@ -134,6 +134,9 @@ pub struct Rolling {
 impl StateKind for Rolling {
     const SCHEMA: &'static str = "roadgrip.rolling";
     const VERSION: u32 = 1;
+    fn check(&self, context: &str) -> Result<(), StateError> {
+        self.validate(context)
+    }
 }
 
 impl Rolling {

@@ -15,11 +15,11 @@
 //! it in through [`Mesher`], and without one those inputs fail with a clear message.
 
 use crate::footprint::{node_pressures, run_static, StaticCase, StaticFailure, StaticResult};
-use crate::newton::{Options, Ordering, Tangent};
 use crate::output::{footprint_document, footprint_table, write_curves, write_print, write_vtu};
-use crate::tire::{layer_kind, TireMaterials, TireModel};
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_fem::sparse::DirectSolver;
+use roadgrip_mechanics::newton::{Options, Ordering, Tangent};
+use roadgrip_mechanics::tire::{layer_kind, TireMaterials, TireModel};
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -434,6 +434,9 @@ fn create_dir(out: &Path) -> Result<(), StateError> {
     })
 }
 
+/// The tire mesh a run used, written beside its footprint.
+pub const MESH_FILE: &str = "tire_mesh.ron";
+
 fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut prov = ProvenanceBuilder::new("tire-static", env!("CARGO_PKG_VERSION"));
@@ -454,6 +457,7 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
     let r = resolve(c, mesher, &mut prov)?;
     let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-static")?;
     let mats = materials(&r.mesh, r.rubber, r.e_ply, r.e_belt);
     for (l, e) in r.mesh.rebar.iter().zip(&mats.rebar_youngs_pa) {
         prov.parameter(&format!("rebar {} E (Pa)", l.name), e);
@@ -469,7 +473,11 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
         options: options(c),
     };
     let state_path = out.join("footprint.ron");
-    let rubber = (r.rubber.g, r.rubber.k);
+    // the mesh the footprint belongs to, beside it, so a later stage rebuilds the same model
+    write_document(
+        &out.join(MESH_FILE),
+        &Document::new(r.mesh.clone(), prov.finish(RunOutcome::Completed)),
+    )?;
     let loading = (r.loading_time, r.temperature);
     let log = |s: &str| {
         if c.verbose {
@@ -490,7 +498,7 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
                 steps: vec![],
                 timing: Default::default(),
             });
-            let doc = footprint_document(&tm, &res, vec![], r.pressure, rubber, loading);
+            let doc = footprint_document(&tm, &res, vec![], r.pressure, &mats, loading, MESH_FILE);
             write_document(
                 &state_path,
                 &Document::new(
@@ -507,7 +515,8 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
         }
     };
     let contact = node_pressures(&solver);
-    let doc: Footprint = footprint_document(&tm, &res, contact, r.pressure, rubber, loading);
+    let doc: Footprint =
+        footprint_document(&tm, &res, contact, r.pressure, &mats, loading, MESH_FILE);
     write_document(
         &state_path,
         &Document::new(doc, prov.finish(RunOutcome::Completed)),
@@ -571,6 +580,12 @@ fn errors(p: &roadgrip_state::footprint::LoadPoint, length: f64, width: f64) -> 
     ((p.length_m - length) / length, (p.width_m - width) / width)
 }
 
+/// Score of a calibration trial from its relative footprint errors (length, width): the
+/// larger magnitude, so the match is judged in both dimensions. The trial of least score wins.
+pub fn calibration_score(length_err: f64, width_err: f64) -> f64 {
+    length_err.abs().max(width_err.abs())
+}
+
 fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut prov = ProvenanceBuilder::new("tire-static calibrate", env!("CARGO_PKG_VERSION"));
@@ -622,6 +637,7 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
     };
     let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-static")?;
     let mut table = Table::new(&[
         "tread_width_mm",
         "crown_radius_mm",
@@ -704,8 +720,7 @@ fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, 
                         1e3 * p.width_m,
                         100.0 * ew,
                     ]);
-                    // the larger of the two errors: the match is judged in both dimensions
-                    let score = el.abs().max(ew.abs());
+                    let score = calibration_score(el, ew);
                     if c.verbose {
                         eprintln!(
                             "tire-static calibrate: {trial} -> {:.1} x {:.1} mm",

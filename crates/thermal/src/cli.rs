@@ -12,6 +12,7 @@ use clap::Parser;
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::material::Material;
 use roadgrip_state::operating::{Operating, CONTAINED_AIR_RISE_K};
+use roadgrip_state::progress::{Progress, ProgressMode, TimeStatus};
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::temperature::{
@@ -20,7 +21,9 @@ use roadgrip_state::temperature::{
 };
 use roadgrip_state::tire_mesh::TireMesh;
 use roadgrip_state::units::{parse_quantity, Dimension};
-use roadgrip_state::{read_document, write_document, Document, InputFile, RunOutcome, StateError};
+use roadgrip_state::{
+    read_document, write_document, Document, InputFile, RunOutcome, StateError, StateKind,
+};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -81,6 +84,10 @@ pub struct Args {
     /// Local error tolerance per time step, K (default 0.01).
     #[arg(long, requires = "transient")]
     pub tolerance: Option<f64>,
+    /// No progress of the transient on stderr (otherwise a live line in a terminal, one line
+    /// in a log).
+    #[arg(long)]
+    pub quiet: bool,
     /// Override a film coefficient, W/(m^2 K): TREAD_SURFACE (tread to air),
     /// SIDEWALL_SURFACE, RIM, CAVITY, CONTACT (tread to pavement). Repeatable.
     #[arg(long = "h")]
@@ -232,7 +239,9 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
         }
         (None, Some(list)) => {
             let rates = sources::parse_region_rates(list, &mesh)?;
-            sources::prescribed(&mesh, &rates, &volumes)
+            let s = sources::prescribed(&mesh, &rates, &volumes);
+            s.check("--region-source")?;
+            s
         }
         (None, None) => {
             return Err(Error::Input(
@@ -299,6 +308,7 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
 /// Run the stage: solve, write every file into `args.out`, return the summary.
 pub fn run(args: &Args) -> Result<Summary, Error> {
     let mut prov = ProvenanceBuilder::new("tire-heat", env!("CARGO_PKG_VERSION"));
+    let _lock = roadgrip_state::lock::OutputLock::acquire(&args.out, "tire-heat")?;
     let su = setup(args, &mut prov)?;
     for w in &su.warnings {
         eprintln!("tire-heat: warning: {w}");
@@ -342,15 +352,6 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             },
         );
         roadgrip_state::atomic::write_atomic(&out.join("ccx_heat.inp"), deck.as_bytes())?;
-    }
-    if matches!(
-        su.source.origin,
-        roadgrip_state::heat_source::SourceOrigin::Prescribed { .. }
-    ) {
-        write_document(
-            &out.join("heat_source.ron"),
-            &Document::new(su.source.clone(), prov.finish(RunOutcome::Completed)),
-        )?;
     }
     let solve_started = Instant::now();
     let model = Model::build(&su.mesh, &su.props, &su.source, &su.conditions)?;
@@ -412,12 +413,28 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             };
             let mut te = vec![0.0; su.mesh.mesh2d.cells.len()];
             let mut hottest = (f64::NEG_INFINITY, 0.0);
+            let progress = Progress::new("tire-heat", ProgressMode::detect(args.quiet));
+            let mut last = TimeStatus {
+                step: 0,
+                time_s: 0.0,
+                end_s: o.until_s,
+                dt_s: 0.0,
+            };
             let tr = transient::solve(
                 &model,
                 &mut sys,
                 &t_init,
                 o,
                 |time, t| {
+                    if time > last.time_s {
+                        last = TimeStatus {
+                            step: last.step + 1,
+                            time_s: time,
+                            end_s: o.until_s,
+                            dt_s: time - last.time_s,
+                        };
+                        progress.time(&last);
+                    }
                     let top = t.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
                     if top > hottest.0 {
                         hottest = (top, time);
@@ -430,6 +447,10 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
                 },
                 roadgrip_state::interrupt::interrupted,
             )?;
+            progress.finish(&format!(
+                "transient, {} steps ({} rejected, {} factorisations) to t = {} s",
+                tr.steps, tr.rejected, tr.factorisations, tr.end_time_s
+            ));
             if let Some(ss) = &steady_avgs {
                 rise_times = rise_time(&probes, ss, &h, initial, o.stop_at_s);
             }
@@ -474,6 +495,12 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
         }
     };
     let solve_s = solve_started.elapsed().as_secs_f64();
+    if let Some(i) = field.iter().position(|t| !t.is_finite()) {
+        return Err(Error::NotConverged(format!(
+            "the solve gave a non-finite temperature ({} at node {i}); no result is written (are the sources, {} W in all, physical?)",
+            field[i], model.source_w
+        )));
+    }
 
     // Heat balance at the end.
     let flows = model.boundary_outflow(&field);
@@ -564,6 +591,17 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             .collect(),
         warnings: warnings.clone(),
     };
+    // The prescribed sources are written with the result they produced (same outcome), never
+    // before the solve: a failed run leaves no heat_source.ron claiming to be complete.
+    if matches!(
+        su.source.origin,
+        roadgrip_state::heat_source::SourceOrigin::Prescribed { .. }
+    ) {
+        write_document(
+            &out.join("heat_source.ron"),
+            &Document::new(su.source.clone(), prov.finish(outcome.clone())),
+        )?;
+    }
     write_document(
         &out.join("temperature.ron"),
         &Document::new(doc.clone(), prov.finish(outcome)),
