@@ -7,11 +7,11 @@
 //! misplaced belts were compressed by as much as they were stretched in the crown).
 
 use roadgrip_fem::solid::NeoHooke;
-use roadgrip_structure::cli::Mesher;
-use roadgrip_mechanics::membrane_forces::layer_cord_forces;
 use roadgrip_mechanics::load_path::{RoadControl, Solver, Target};
+use roadgrip_mechanics::membrane_forces::layer_cord_forces;
 use roadgrip_mechanics::newton::Options;
 use roadgrip_mechanics::tire::{layer_kind, TireMaterials, TireModel};
+use roadgrip_structure::cli::Mesher;
 use tire_static::TireMesher;
 
 #[test]

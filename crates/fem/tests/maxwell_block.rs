@@ -231,7 +231,9 @@ fn relaxation_after_step(m: &Material, v: &Viscoelastic, a_t: f64, t_c: f64) {
     // log-spaced times from 1e-7 s to 1e6 s, 4 per decade: uneven steps
     for i in 0..=52 {
         let t_next = 10f64.powf(-7.0 + 0.25 * i as f64);
-        let r = v.step_shifted(t_next - t, a_t).update(0, &f, &prev, &mut next);
+        let r = v
+            .step_shifted(t_next - t, a_t)
+            .update(0, &f, &prev, &mut next);
         t = t_next;
         let g = m.relaxation_at(t, t_c);
         worst = worst.max((r.tau[0][1] / GAMMA0 / g - 1.0).abs());

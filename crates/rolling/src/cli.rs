@@ -126,7 +126,9 @@ impl SteadyArgs {
             ));
         }
         cfg.temperature = match (&self.temperature, &self.temperatures) {
-            (Some(t), _) => RubberTemperature::Uniform(q(t, Dimension::TemperatureC, "--temperature")?),
+            (Some(t), _) => {
+                RubberTemperature::Uniform(q(t, Dimension::TemperatureC, "--temperature")?)
+            }
             (None, Some(p)) => RubberTemperature::Field(p.clone()),
             (None, None) => RubberTemperature::Footprint,
         };

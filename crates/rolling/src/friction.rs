@@ -57,7 +57,11 @@ pub fn steady_contact(
     let dt = drive.time_for(dphi);
     let v = drive.road_velocity();
     let q = road.gap_and_normal(x, w);
-    let dx_rel = [x[0] - x_up[0] - v[0] * dt, x[1] - x_up[1] - v[1] * dt, x[2] - x_up[2]];
+    let dx_rel = [
+        x[0] - x_up[0] - v[0] * dt,
+        x[1] - x_up[1] - v[1] * dt,
+        x[2] - x_up[2],
+    ];
     let friction = Friction {
         mu: drive.mu,
         stick_penalty_pa_m: drive.stick_stiffness_pa_m,
@@ -157,7 +161,18 @@ mod tests {
         let eval = |y: &[f64; 9], r: &mut [f64], k: Option<&mut [f64]>| {
             let (a, b, ww) = pack(y);
             let wv = [0.0, 0.0, ww];
-            steady_contact(&ROAD, &LAW, &d, area, dphi, &a, &b, &wv, &t_up, Some((r, k)))
+            steady_contact(
+                &ROAD,
+                &LAW,
+                &d,
+                area,
+                dphi,
+                &a,
+                &b,
+                &wv,
+                &t_up,
+                Some((r, k)),
+            )
         };
         let mut r = [0.0; 9];
         let mut k = [0.0; 81];
@@ -204,7 +219,9 @@ mod tests {
         let d = drive(0.8);
         let dphi = 0.01;
         let x = [0.0, 0.0, -0.29 - 4.0e-5];
-        let cp = steady_contact(&ROAD, &LAW, &d, 1e-4, dphi, &x, &x, &[0.0; 3], &[0.0; 3], None);
+        let cp = steady_contact(
+            &ROAD, &LAW, &d, 1e-4, dphi, &x, &x, &[0.0; 3], &[0.0; 3], None,
+        );
         assert!(!cp.sticking);
         let v = d.road_velocity();
         let vn = v[0].hypot(v[1]);
@@ -217,6 +234,10 @@ mod tests {
         // friction power = mu p A |v_slip| minus what the elastic stick takes up on entry
         let dt = d.time_for(dphi);
         let expect = 0.8 * p * 1e-4 * (vn * dt - 0.8 * p / d.stick_stiffness_pa_m) / dt;
-        assert!((cp.friction_w - expect).abs() < 1e-9 * expect, "{} {expect}", cp.friction_w);
+        assert!(
+            (cp.friction_w - expect).abs() < 1e-9 * expect,
+            "{} {expect}",
+            cp.friction_w
+        );
     }
 }

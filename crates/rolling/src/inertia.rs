@@ -107,7 +107,11 @@ mod tests {
         let x0 = segment();
         let u: [[f64; 3]; 8] = std::array::from_fn(|a| {
             let s = a as f64;
-            [1e-3 * (1.3 * s).sin(), 2e-3 * s.cos(), -1e-3 * (0.4 * s).sin()]
+            [
+                1e-3 * (1.3 * s).sin(),
+                2e-3 * s.cos(),
+                -1e-3 * (0.4 * s).sin(),
+            ]
         });
         let (rho, omega) = (1100.0, 60.0);
         let mut f = [0.0; 24];
@@ -125,7 +129,11 @@ mod tests {
                 let em = inertia_element::<Hex8, 8>(rho, omega, &x0, &um, &mut fm, None).unwrap();
                 // the force is minus the gradient of the kinetic energy (a softening)
                 let de = (ep - em) / (2.0 * h);
-                assert!((de + f[3 * b + j]).abs() < 1e-6 * scale, "{de} {}", f[3 * b + j]);
+                assert!(
+                    (de + f[3 * b + j]).abs() < 1e-6 * scale,
+                    "{de} {}",
+                    f[3 * b + j]
+                );
                 for r in 0..24 {
                     let fd = (fp[r] - fm[r]) / (2.0 * h);
                     assert!((fd - k[r * 24 + 3 * b + j]).abs() < 1e-8 * scale);
@@ -158,10 +166,16 @@ mod tests {
             .map(|a| f[3 * a] * eps * x0[a][0] + f[3 * a + 2] * eps * x0[a][2])
             .sum();
         let expect = -eps * inertia_moment * omega * omega;
-        assert!((work - expect).abs() < 1e-10 * expect.abs(), "{work} vs {expect}");
+        assert!(
+            (work - expect).abs() < 1e-10 * expect.abs(),
+            "{work} vs {expect}"
+        );
         for i in 0..3 {
             let sum: f64 = (0..8).map(|a| f[3 * a + i]).sum();
-            assert!(sum.abs() < 1e-12 * inertia_moment * omega * omega, "{i}: {sum}");
+            assert!(
+                sum.abs() < 1e-12 * inertia_moment * omega * omega,
+                "{i}: {sum}"
+            );
         }
     }
 }

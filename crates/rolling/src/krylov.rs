@@ -173,13 +173,25 @@ mod tests {
         apply_cd(&xs, &mut b);
         let mut x = vec![0.0; n];
         // Jacobi preconditioner (diagonal 2)
-        let rep = gmres(&b, &mut x, apply_cd, |v, o| {
-            for i in 0..v.len() {
-                o[i] = v[i] / 2.0;
-            }
-        }, 1e-10, 30, 2000);
+        let rep = gmres(
+            &b,
+            &mut x,
+            apply_cd,
+            |v, o| {
+                for i in 0..v.len() {
+                    o[i] = v[i] / 2.0;
+                }
+            },
+            1e-10,
+            30,
+            2000,
+        );
         assert!(rep.converged, "{rep:?}");
-        let err = xs.iter().zip(&x).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        let err = xs
+            .iter()
+            .zip(&x)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
         assert!(err < 1e-7, "max error {err}");
     }
 

@@ -112,14 +112,20 @@ fn factor<P: SteadyProblem>(
 ) -> Result<(), NkError> {
     let t = Instant::now();
     p.tangent(x, k).map_err(NkError::Problem)?;
-    let diag = k.diagonal().iter().fold(0.0f64, |m, v| m.max(v.abs())).max(1.0);
+    let diag = k
+        .diagonal()
+        .iter()
+        .fold(0.0f64, |m, v| m.max(v.abs()))
+        .max(1.0);
     let mut rhs = vec![0.0; is_fixed.len()];
     for (d, f) in is_fixed.iter().enumerate() {
         if *f {
             k.constrain(d, 0.0, diag, &mut rhs);
         }
     }
-    linear.factor(k).map_err(|e| NkError::Linear(e.to_string()))?;
+    linear
+        .factor(k)
+        .map_err(|e| NkError::Linear(e.to_string()))?;
     rep.factorisations += 1;
     rep.factor_s += t.elapsed().as_secs_f64();
     Ok(())

@@ -2,9 +2,9 @@
 //! `summary.csv`, the plots (Fx/Fz against the slip ratio, Fy and Mz against the slip angle,
 //! the contact pressure and shear prints) and the VTU of the rolling tire.
 
+use crate::newton_krylov::Report;
 use crate::points::point_deformation;
 use crate::problem::{node_x, Rolling};
-use crate::newton_krylov::Report;
 use roadgrip_fem::vtu::{CellType, DataArray, UnstructuredGrid};
 use roadgrip_mechanics::model::Solid;
 use roadgrip_plot::{Chart, FieldImage, Series};
@@ -22,7 +22,11 @@ use std::time::Instant;
 /// omega_free, so dkappa = -domega / omega_free).
 pub fn slip_stiffness(secant: &[(f64, f64)], omega_free: f64) -> f64 {
     let mut pts = secant.to_vec();
-    pts.sort_by(|a, b| (a.0 - omega_free).abs().total_cmp(&(b.0 - omega_free).abs()));
+    pts.sort_by(|a, b| {
+        (a.0 - omega_free)
+            .abs()
+            .total_cmp(&(b.0 - omega_free).abs())
+    });
     match pts.as_slice() {
         [a, b, ..] if a.0 != b.0 => (b.1 - a.1) / (b.0 - a.0) * omega_free,
         _ => f64::NAN,
@@ -59,7 +63,8 @@ fn element_strain(problem: &Rolling<'_>, u: &[f64], s: usize) -> f64 {
         .collect();
     let mut e = [[0.0f64; 3]; 3];
     for q in 0..ids.len() {
-        let (f, _) = point_deformation(&x0, &ue, q).unwrap_or(([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 0.0));
+        let (f, _) = point_deformation(&x0, &ue, q)
+            .unwrap_or(([[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]], 0.0));
         for i in 0..3 {
             for j in 0..3 {
                 let c: f64 = (0..3).map(|k| f[k][i] * f[k][j]).sum();
@@ -91,7 +96,10 @@ pub fn state(
     omega_free: f64,
 ) -> RollingState {
     let m = problem.model;
-    let result = points.last().cloned().expect("a run has at least the free-rolling point");
+    let result = points
+        .last()
+        .cloned()
+        .expect("a run has at least the free-rolling point");
     let t_rev = std::f64::consts::TAU / problem.drive.omega_rad_s;
     let mut element_energy = vec![0.0; m.solids.len()];
     if !problem.transported.power_w.is_empty() {
@@ -205,28 +213,57 @@ fn points_table(points: &[PointResult]) -> Table {
 
 fn plots(out: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), StateError> {
     let pts = &state.points;
-    let plot_err = |e: roadgrip_plot::PlotError| StateError::invalid(out.display().to_string(), "plots", e.to_string());
+    let plot_err = |e: roadgrip_plot::PlotError| {
+        StateError::invalid(out.display().to_string(), "plots", e.to_string())
+    };
     let slip: Vec<(f64, f64)> = pts
         .iter()
         .filter(|p| p.operating.slip_angle_deg == 0.0)
         .map(|p| (p.operating.slip_ratio, p.wrench.fx_n / p.wrench.fz_n))
         .collect();
     if slip.len() > 1 {
-        Chart::new("Longitudinal force against slip ratio", "slip ratio kappa (-)", "Fx / Fz (-)")
-            .with(Series::line("steady rolling", slip))
-            .write(&out.join("fx_over_fz_vs_slip"))
-            .map_err(plot_err)?;
+        Chart::new(
+            "Longitudinal force against slip ratio",
+            "slip ratio kappa (-)",
+            "Fx / Fz (-)",
+        )
+        .with(Series::line("steady rolling", slip))
+        .write(&out.join("fx_over_fz_vs_slip"))
+        .map_err(plot_err)?;
     }
-    let corner: Vec<&PointResult> = pts.iter().filter(|p| p.operating.slip_ratio == 0.0).collect();
+    let corner: Vec<&PointResult> = pts
+        .iter()
+        .filter(|p| p.operating.slip_ratio == 0.0)
+        .collect();
     if corner.iter().any(|p| p.operating.slip_angle_deg != 0.0) {
-        Chart::new("Lateral force against slip angle", "slip angle (deg)", "Fy (N)")
-            .with(Series::line("Fy", corner.iter().map(|p| (p.operating.slip_angle_deg, p.wrench.fy_n)).collect()))
-            .write(&out.join("fy_vs_slip_angle"))
-            .map_err(plot_err)?;
-        Chart::new("Aligning moment against slip angle", "slip angle (deg)", "Mz (N m)")
-            .with(Series::line("Mz", corner.iter().map(|p| (p.operating.slip_angle_deg, p.wrench.mz_nm)).collect()))
-            .write(&out.join("mz_vs_slip_angle"))
-            .map_err(plot_err)?;
+        Chart::new(
+            "Lateral force against slip angle",
+            "slip angle (deg)",
+            "Fy (N)",
+        )
+        .with(Series::line(
+            "Fy",
+            corner
+                .iter()
+                .map(|p| (p.operating.slip_angle_deg, p.wrench.fy_n))
+                .collect(),
+        ))
+        .write(&out.join("fy_vs_slip_angle"))
+        .map_err(plot_err)?;
+        Chart::new(
+            "Aligning moment against slip angle",
+            "slip angle (deg)",
+            "Mz (N m)",
+        )
+        .with(Series::line(
+            "Mz",
+            corner
+                .iter()
+                .map(|p| (p.operating.slip_angle_deg, p.wrench.mz_nm))
+                .collect(),
+        ))
+        .write(&out.join("mz_vs_slip_angle"))
+        .map_err(plot_err)?;
     }
     // contact prints on a 2 mm raster: nearest contact node
     if !state.contact.is_empty() {
@@ -247,7 +284,10 @@ fn plots(out: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), 
         let reach = 3.0 * cell;
         for c in &state.contact {
             let (cx, cy) = (c.position_m[0], c.position_m[1]);
-            let (i0, j0) = (((cx - reach - x0) / cell).floor().max(0.0) as usize, ((cy - reach - y0) / cell).floor().max(0.0) as usize);
+            let (i0, j0) = (
+                ((cx - reach - x0) / cell).floor().max(0.0) as usize,
+                ((cy - reach - y0) / cell).floor().max(0.0) as usize,
+            );
             for j in j0..ny.min(j0 + 7) {
                 for i in i0..nx.min(i0 + 7) {
                     let (px, py) = (x0 + (i as f64 + 0.5) * cell, y0 + (j as f64 + 0.5) * cell);
@@ -260,10 +300,23 @@ fn plots(out: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), 
                 }
             }
         }
-        let extent = ((x0 * 1e3, (x0 + nx as f64 * cell) * 1e3), (y0 * 1e3, (y0 + ny as f64 * cell) * 1e3));
+        let extent = (
+            (x0 * 1e3, (x0 + nx as f64 * cell) * 1e3),
+            (y0 * 1e3, (y0 + ny as f64 * cell) * 1e3),
+        );
         for (stem, title, values, label) in [
-            ("contact_pressure", "Contact pressure (rolling)", &pressure, "pressure (kPa)"),
-            ("contact_shear", "Contact shear (rolling)", &shear, "|shear| (kPa)"),
+            (
+                "contact_pressure",
+                "Contact pressure (rolling)",
+                &pressure,
+                "pressure (kPa)",
+            ),
+            (
+                "contact_shear",
+                "Contact shear (rolling)",
+                &shear,
+                "|shear| (kPa)",
+            ),
         ] {
             FieldImage {
                 title: title.into(),
@@ -303,7 +356,11 @@ fn vtu(path: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), S
         disp.extend((0..3).map(|i| x[i] - x0[i]));
     }
     g.point_data.push(DataArray::vector("displacement_m", disp));
-    let (mut p, mut sh, mut stick) = (vec![0.0; m.nodes.len()], vec![0.0; 3 * m.nodes.len()], vec![0.0; m.nodes.len()]);
+    let (mut p, mut sh, mut stick) = (
+        vec![0.0; m.nodes.len()],
+        vec![0.0; 3 * m.nodes.len()],
+        vec![0.0; m.nodes.len()],
+    );
     for c in &state.contact {
         let n = c.node as usize;
         p[n] = c.pressure_pa;
@@ -311,15 +368,18 @@ fn vtu(path: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), S
         sh[3 * n + 1] = c.shear_pa[1];
         stick[n] = if c.sticking { 1.0 } else { -1.0 };
     }
-    g.point_data.push(DataArray::scalar("contact_pressure_pa", p));
+    g.point_data
+        .push(DataArray::scalar("contact_pressure_pa", p));
     g.point_data.push(DataArray::vector("contact_shear_pa", sh));
-    g.point_data.push(DataArray::scalar("stick_1_slip_minus1", stick));
+    g.point_data
+        .push(DataArray::scalar("stick_1_slip_minus1", stick));
     let vol_rate: Vec<f64> = state
         .element_energy_per_revolution_j
         .iter()
         .map(|e| e / (std::f64::consts::TAU / problem.drive.omega_rad_s))
         .collect();
-    g.cell_data.push(DataArray::scalar("dissipation_w", vol_rate));
+    g.cell_data
+        .push(DataArray::scalar("dissipation_w", vol_rate));
     g.write(path)
 }
 
@@ -342,24 +402,38 @@ pub fn write_all(
     let free = &st.points[0];
     let last = &st.result;
     let mut s = Summary::new();
-    s.num("effective_rolling_radius", st.effective_rolling_radius_m.unwrap_or(f64::NAN), "m")
-        .num("free_rolling_omega", st.free_rolling_omega_rad_s.unwrap_or(f64::NAN), "rad/s")
-        .num("loaded_radius", free.loaded_radius_m, "m")
-        .num(
-            "rolling_resistance_coefficient",
-            free.rolling_resistance_n / free.wrench.fz_n,
-            "-",
-        )
-        .num("rolling_resistance", free.rolling_resistance_n, "N")
-        .num("free_rolling_fx", free.wrench.fx_n, "N")
-        .num("free_rolling_energy_error", free.energy.relative_error, "-")
-        .num("longitudinal_slip_stiffness", slip_stiffness, "N");
+    s.num(
+        "effective_rolling_radius",
+        st.effective_rolling_radius_m.unwrap_or(f64::NAN),
+        "m",
+    )
+    .num(
+        "free_rolling_omega",
+        st.free_rolling_omega_rad_s.unwrap_or(f64::NAN),
+        "rad/s",
+    )
+    .num("loaded_radius", free.loaded_radius_m, "m")
+    .num(
+        "rolling_resistance_coefficient",
+        free.rolling_resistance_n / free.wrench.fz_n,
+        "-",
+    )
+    .num("rolling_resistance", free.rolling_resistance_n, "N")
+    .num("free_rolling_fx", free.wrench.fx_n, "N")
+    .num("free_rolling_energy_error", free.energy.relative_error, "-")
+    .num("longitudinal_slip_stiffness", slip_stiffness, "N");
     if let Some(c) = cornering_stiffness(&st.points) {
         s.num("cornering_stiffness", c, "N/deg");
     }
-    let (newton, krylov, factors, factor_s): (usize, usize, usize, f64) = reports
-        .iter()
-        .fold((0, 0, 0, 0.0), |a, r| (a.0 + r.newton, a.1 + r.krylov, a.2 + r.factorisations, a.3 + r.factor_s));
+    let (newton, krylov, factors, factor_s): (usize, usize, usize, f64) =
+        reports.iter().fold((0, 0, 0, 0.0), |a, r| {
+            (
+                a.0 + r.newton,
+                a.1 + r.krylov,
+                a.2 + r.factorisations,
+                a.3 + r.factor_s,
+            )
+        });
     s.num("fx_over_fz", last.wrench.fx_n / last.wrench.fz_n, "-")
         .num("fy_over_fz", last.wrench.fy_n / last.wrench.fz_n, "-")
         .num("fz", last.wrench.fz_n, "N")

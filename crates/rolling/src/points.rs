@@ -37,8 +37,14 @@ fn gauss_position(x0: &[[f64; 3]]) -> Vec<[f64; 3]> {
         std::array::from_fn(|i| (0..nn).map(|a| n[a] * x0[a][i]).sum())
     };
     match x0.len() {
-        8 => Hex8::gauss().iter().map(|(xi, _)| pos(&Hex8::eval(xi).n, 8)).collect(),
-        6 => Wedge6::gauss().iter().map(|(xi, _)| pos(&Wedge6::eval(xi).n, 6)).collect(),
+        8 => Hex8::gauss()
+            .iter()
+            .map(|(xi, _)| pos(&Hex8::eval(xi).n, 8))
+            .collect(),
+        6 => Wedge6::gauss()
+            .iter()
+            .map(|(xi, _)| pos(&Wedge6::eval(xi).n, 6))
+            .collect(),
         n => unreachable!("a revolved element has 6 or 8 nodes, not {n}"),
     }
 }

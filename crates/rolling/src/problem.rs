@@ -132,7 +132,10 @@ impl<'m> Rolling<'m> {
         }
         if let (Some(c), Some(road)) = (&model.contact, model.road_node()) {
             for (i, &n) in c.nodes.iter().enumerate() {
-                push(Item::Contact(i), &[road as u32, rings.node_upstream[n as usize], n]);
+                push(
+                    Item::Contact(i),
+                    &[road as u32, rings.node_upstream[n as usize], n],
+                );
             }
         }
         let n_nodes = model.n_dofs() / 3;
@@ -253,7 +256,10 @@ impl<'m> Rolling<'m> {
                 Ok(())
             }
             Item::Contact(i) => {
-                let c = m.contact.as_ref().expect("contact items exist only with a road");
+                let c = m
+                    .contact
+                    .as_ref()
+                    .expect("contact items exist only with a road");
                 let road = ids[0] as usize;
                 let (up, n) = (ids[1] as usize, ids[2] as usize);
                 let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
@@ -316,7 +322,11 @@ impl<'m> Rolling<'m> {
                 self.kernel(&steps, s, ids, u, hist, r, k.as_deref_mut())?;
             }
         }
-        let kin_opt = if want { Some(&mut kin[..9 * n * n]) } else { None };
+        let kin_opt = if want {
+            Some(&mut kin[..9 * n * n])
+        } else {
+            None
+        };
         match m.solids[s] {
             Solid::Hex(_) => {
                 let (x0, d) = gather_u::<8>(m, u, ids);
@@ -363,7 +373,12 @@ impl<'m> Rolling<'m> {
         Ok(())
     }
 
-    fn assemble(&mut self, u: &[f64], r: &mut [f64], k: Option<&mut CscMatrix>) -> Result<f64, String> {
+    fn assemble(
+        &mut self,
+        u: &[f64],
+        r: &mut [f64],
+        k: Option<&mut CscMatrix>,
+    ) -> Result<f64, String> {
         self.sweep(u);
         let this = &*self;
         let items = Items {

@@ -74,10 +74,16 @@ impl Config {
     pub fn validate(&self) -> Result<(), Error> {
         let bad = |field: &str, msg: String| Err(Error::Input(format!("{field}: {msg}")));
         if !(self.speed_m_s > 0.0 && self.speed_m_s.is_finite()) {
-            return bad("--speed", format!("{} m/s: the speed must be > 0", self.speed_m_s));
+            return bad(
+                "--speed",
+                format!("{} m/s: the speed must be > 0", self.speed_m_s),
+            );
         }
         if !(self.mu >= 0.0 && self.mu.is_finite()) {
-            return bad("--mu", format!("{}: the friction coefficient must be >= 0", self.mu));
+            return bad(
+                "--mu",
+                format!("{}: the friction coefficient must be >= 0", self.mu),
+            );
         }
         if let Some(k) = self
             .slip_ratios
@@ -86,18 +92,26 @@ impl Config {
         {
             return bad(
                 "--slip-ratios",
-                format!("{k}: a slip ratio lies in (-1, 1) (1 is a locked wheel, which does not roll)"),
+                format!(
+                    "{k}: a slip ratio lies in (-1, 1) (1 is a locked wheel, which does not roll)"
+                ),
             );
         }
         if let Some(a) = self.slip_angles_deg.iter().find(|a| !(a.abs() <= 45.0)) {
-            return bad("--slip-angles", format!("{a} deg: a slip angle lies within +-45 deg"));
+            return bad(
+                "--slip-angles",
+                format!("{a} deg: a slip angle lies within +-45 deg"),
+            );
         }
         if !(self.stick_stiffness_pa_m > 0.0 && self.stick_stiffness_pa_m.is_finite()) {
             return bad("--stick-stiffness", "must be > 0 Pa/m".into());
         }
         if let RubberTemperature::Uniform(t) = self.temperature {
             if !(t > -273.15 && t < 300.0) {
-                return bad("--temperature", format!("{t} C is not a rubber temperature"));
+                return bad(
+                    "--temperature",
+                    format!("{t} C is not a rubber temperature"),
+                );
             }
         }
         Ok(())
@@ -154,7 +168,10 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
     mat.payload.validate(&cfg.material.display().to_string())?;
     prov.input(InputFile::hash(&cfg.material)?);
     let m3 = mesh.payload.mesh3d.as_ref().ok_or_else(|| {
-        Error::Input(format!("{}: the tire mesh has no 3D mesh", mesh_path.display()))
+        Error::Input(format!(
+            "{}: the tire mesh has no 3D mesh",
+            mesh_path.display()
+        ))
     })?;
     if fp.payload.deformed_nodes_m.len() != m3.nodes.len() {
         return Err(Error::Input(format!(
@@ -278,7 +295,8 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     mats.penalty_pa_m = fp.contact_penalty_pa_m;
     mats.contact_smoothing_m = fp.contact_smoothing_m;
     let tm = TireModel::build(&inp.mesh, &mats, &inp.mesh_path.display().to_string())?;
-    let t_mean = inp.element_temperature_c.iter().sum::<f64>() / inp.element_temperature_c.len() as f64;
+    let t_mean =
+        inp.element_temperature_c.iter().sum::<f64>() / inp.element_temperature_c.len() as f64;
     let law = Viscoelastic::from_material(&inp.material, t_mean)
         .map_err(|e| Error::Input(format!("{}: {e}", cfg.material.display())))?;
     let rubber = if cfg.elastic {
@@ -316,7 +334,9 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             u[3 * i + c] = x[c] - x0[c];
         }
     }
-    let road = problem.road_dof().ok_or_else(|| Error::Model("the tire model has no road".into()))?;
+    let road = problem
+        .road_dof()
+        .ok_or_else(|| Error::Model("the tire model has no road".into()))?;
     u[road] = -fp.result.loaded_radius_m - m.contact.as_ref().map_or(0.0, |c| c.road.z0_m());
     let mut solver = Solver::new(&problem, cfg.options.clone()).map_err(Error::Model)?;
     let quiet = cfg.quiet;
@@ -340,13 +360,19 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     };
     // free rolling
     let mut secant: Vec<(f64, f64)> = Vec::new();
-    let free = free_rolling(&mut problem, &mut solver, &mut u, drive.omega_rad_s, |w, f, rep| {
-        secant.push((w, f.wrench.fx_n));
-        say(format!(
+    let free = free_rolling(
+        &mut problem,
+        &mut solver,
+        &mut u,
+        drive.omega_rad_s,
+        |w, f, rep| {
+            secant.push((w, f.wrench.fx_n));
+            say(format!(
             "omega {w:.4} rad/s: axle torque {:.3} N m, Fx {:.2} N, {} corrections ({} J-products)",
             f.axle_torque_nm, f.wrench.fx_n, rep.newton, rep.krylov
         ));
-    });
+        },
+    );
     let (omega_free, free_fig, free_reps) = match free {
         Ok(v) => v,
         Err(e) => {
@@ -363,7 +389,13 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let last_rep = free_reps.last().cloned().unwrap_or_default();
     reports.extend(free_reps);
     problem.drive.omega_rad_s = omega_free;
-    points.push(point_result(&problem.drive, 0.0, t_mean, &free_fig, &last_rep));
+    points.push(point_result(
+        &problem.drive,
+        0.0,
+        t_mean,
+        &free_fig,
+        &last_rep,
+    ));
     // the sweeps
     let mut plan: Vec<(f64, f64)> = cfg.slip_ratios.iter().map(|&k| (k, 0.0)).collect();
     plan.extend(cfg.slip_angles_deg.iter().map(|&a| (0.0, a)));

@@ -35,7 +35,11 @@ impl Solver {
     }
 
     /// Solve the current operating point of `problem` from `u` (updated).
-    pub fn solve(&mut self, problem: &mut Rolling<'_>, u: &mut [f64]) -> Result<Report, newton_krylov::NkError> {
+    pub fn solve(
+        &mut self,
+        problem: &mut Rolling<'_>,
+        u: &mut [f64],
+    ) -> Result<Report, newton_krylov::NkError> {
         newton_krylov::solve(problem, u, &mut self.linear, &mut self.k, &self.options)
     }
 }
@@ -116,7 +120,9 @@ pub fn free_rolling(
     let mut reports = Vec::new();
     let mut eval = |problem: &mut Rolling<'_>, solver: &mut Solver, u: &mut [f64], omega: f64| {
         problem.drive.omega_rad_s = omega;
-        let rep = solver.solve(problem, u).map_err(|e| format!("at omega = {omega:.4} rad/s: {e}"))?;
+        let rep = solver
+            .solve(problem, u)
+            .map_err(|e| format!("at omega = {omega:.4} rad/s: {e}"))?;
         let f = figures(problem, u)?;
         on_point(omega, &f, &rep);
         reports.push(rep);

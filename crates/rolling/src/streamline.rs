@@ -263,6 +263,9 @@ pub(crate) mod tests {
         let (mut nodes, cells) = hex_ring(24);
         nodes[5][1] += 1e-3; // one node off its ring: a ring of one node appears
         let e = Streamlines::new(&nodes, cells.iter().map(|c| &c[..])).unwrap_err();
-        assert!(matches!(e, StreamlineError::ShortRing { count: 1, .. }), "{e}");
+        assert!(
+            matches!(e, StreamlineError::ShortRing { count: 1, .. }),
+            "{e}"
+        );
     }
 }

@@ -54,7 +54,10 @@ impl<'m> PointSteps<'m> {
             let mut time = 0.0;
             for p in range {
                 let a = a_t(streams.element[p] as usize);
-                debug_assert!((a - a_ring).abs() <= 1e-9 * a_ring, "one temperature per ring");
+                debug_assert!(
+                    (a - a_ring).abs() <= 1e-9 * a_ring,
+                    "one temperature per ring"
+                );
                 let dt = streams.dphi[p] / omega;
                 time += dt;
                 let key = (dt.to_bits(), a.to_bits());
@@ -101,7 +104,8 @@ impl Constitutive for ElementSteps<'_, '_> {
         self.steps.steps[self.steps.of_point[p] as usize].update(q, f, prev, next)
     }
     fn dissipation_rate(&self, hist: &[f64]) -> f64 {
-        self.law.dissipation_rate(self.steps.a_t[self.points[0] as usize], hist)
+        self.law
+            .dissipation_rate(self.steps.a_t[self.points[0] as usize], hist)
     }
 }
 
@@ -188,7 +192,9 @@ pub fn transport<'a>(
                     // the periodic history at the last point: B_k / (1 - A_k)
                     for (k, loss) in steps.ring_loss[s].iter().enumerate() {
                         let scale = 1.0 / loss;
-                        cur[6 * (1 + k)..6 * (2 + k)].iter_mut().for_each(|v| *v *= scale);
+                        cur[6 * (1 + k)..6 * (2 + k)]
+                            .iter_mut()
+                            .for_each(|v| *v *= scale);
                     }
                 }
             }

@@ -97,7 +97,8 @@ fn test_spinning_annular_disk_grows_as_the_plane_stress_closed_form() {
     let c = rho * omega * omega / 8.0;
     let closed = |r: f64| {
         let sr = (3.0 + nu) * c * (a * a + b * b - a * a * b * b / (r * r) - r * r);
-        let st = (3.0 + nu) * c * (a * a + b * b + a * a * b * b / (r * r)) - (1.0 + 3.0 * nu) * c * r * r;
+        let st = (3.0 + nu) * c * (a * a + b * b + a * a * b * b / (r * r))
+            - (1.0 + 3.0 * nu) * c * r * r;
         r / e * (st - nu * sr)
     };
     // radial displacement of every node against the closed form at its radius
@@ -109,7 +110,12 @@ fn test_spinning_annular_disk_grows_as_the_plane_stress_closed_form() {
         worst = worst.max((ur - ex).abs() / closed(b).abs());
     }
     // linear hexes, 6 across the annulus, 72 around: 1 % of the rim growth
-    assert!(worst < 0.01, "largest deviation {:.3} % of u_r(b) = {:.3e} m", 100.0 * worst, closed(b));
+    assert!(
+        worst < 0.01,
+        "largest deviation {:.3} % of u_r(b) = {:.3e} m",
+        100.0 * worst,
+        closed(b)
+    );
     // the spin is not a rotation of the disk: no tangential displacement
     let tang: f64 = model
         .nodes

@@ -179,7 +179,11 @@ impl Rolling {
             ));
         }
         if self.points.is_empty() {
-            return Err(StateError::invalid(context, "points", "holds no operating point"));
+            return Err(StateError::invalid(
+                context,
+                "points",
+                "holds no operating point",
+            ));
         }
         Ok(())
     }

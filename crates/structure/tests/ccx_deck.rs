@@ -12,14 +12,14 @@
 //! and `roadgrip_state::reference_program` says what happens when `ccx` is missing.
 
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
+use roadgrip_mechanics::meshgen::{Grid, Side};
+use roadgrip_mechanics::model::{tributary_areas, Contact, FibreReference, Membrane, Model};
+use roadgrip_mechanics::road::Road;
 use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_structure::ccx_deck::{
     write_deck, DeckOptions, RoadDrive, RoadLoad, CONTACT_SET, ROAD_SET,
 };
 use roadgrip_structure::ccx_results::run_ccx;
-use roadgrip_mechanics::meshgen::{Grid, Side};
-use roadgrip_mechanics::road::Road;
-use roadgrip_mechanics::model::{tributary_areas, Contact, FibreReference, Membrane, Model};
 
 const L: f64 = 0.1;
 const H: f64 = 0.05;

@@ -13,13 +13,13 @@
 //! is missing.
 
 use roadgrip_fem::solid::{NeoHooke, Volumetric};
+use roadgrip_mechanics::newton::Options;
+use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_mechanics::toy::ToyTire;
 use roadgrip_state::reference_program::ccx_or_skip;
 use roadgrip_structure::ccx_deck::{DeckOptions, HexElement};
 use roadgrip_structure::ccx_footprint::ccx_footprint;
 use roadgrip_structure::footprint::{run_static, StaticCase};
-use roadgrip_mechanics::newton::Options;
-use roadgrip_mechanics::tire::{TireMaterials, TireModel};
-use roadgrip_mechanics::toy::ToyTire;
 
 #[test]
 #[ignore = "needs CalculiX (ccx): run with -- --ignored (CI does)"]

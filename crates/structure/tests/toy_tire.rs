@@ -9,11 +9,11 @@
 
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_mechanics::assembly::LoadAt;
-use roadgrip_mechanics::newton::TangentKind;
-use roadgrip_structure::footprint::{run_static, StaticCase};
 use roadgrip_mechanics::newton::Options;
+use roadgrip_mechanics::newton::TangentKind;
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_mechanics::toy::ToyTire;
+use roadgrip_structure::footprint::{run_static, StaticCase};
 
 #[test]
 fn test_toy_tire_inflates_and_makes_a_footprint() {

@@ -51,7 +51,14 @@ pub fn assemble_items<E: Send>(
         rbuf.clear();
         rbuf.resize(3 * (items.ptr[end] - items.ptr[start]), 0.0);
         kbuf.clear();
-        kbuf.resize(if want_k { offsets[end] - offsets[start] } else { 0 }, 0.0);
+        kbuf.resize(
+            if want_k {
+                offsets[end] - offsets[start]
+            } else {
+                0
+            },
+            0.0,
+        );
         let mut jobs = Vec::with_capacity(end - start);
         let (mut rrest, mut krest) = (rbuf.as_mut_slice(), kbuf.as_mut_slice());
         for e in start..end {
