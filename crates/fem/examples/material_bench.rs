@@ -58,6 +58,7 @@ fn rate<M: Constitutive>(law: &M, points: usize) -> f64 {
     for pass in 0..passes {
         for p in 0..points {
             let r = law.update(
+                0,
                 &gradient(p, pass),
                 &prev[p * len..(p + 1) * len],
                 &mut next[p * len..(p + 1) * len],

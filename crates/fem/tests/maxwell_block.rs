@@ -60,7 +60,7 @@ fn cyclic_shear_gauss_point(m: &Material, omega: f64) -> Cycle {
     for n in 1..=(warm + 1) * STEPS {
         let t = n as f64 * dt;
         let gamma = GAMMA0 * (omega * t).sin();
-        let r = law.update(&simple_shear(gamma), &prev, &mut next);
+        let r = law.update(0, &simple_shear(gamma), &prev, &mut next);
         let s = v.pk2(&next);
         // Green-Lagrange E = (C - I)/2 of simple shear
         let e = [0.0, 0.5 * gamma * gamma, 0.0, 0.5 * gamma, 0.0, 0.0];
@@ -220,7 +220,7 @@ fn relaxation_after_step(m: &Material, v: &Viscoelastic, a_t: f64, t_c: f64) {
     let len = v.history_len();
     let (mut prev, mut next) = (vec![0.0; len], vec![0.0; len]);
     let f = simple_shear(GAMMA0);
-    let r = v.step_shifted(0.0, a_t).update(&f, &prev, &mut next);
+    let r = v.step_shifted(0.0, a_t).update(0, &f, &prev, &mut next);
     assert!(
         (r.tau[0][1] / (m.g0() * GAMMA0) - 1.0).abs() < 1e-12,
         "glassy"
@@ -231,7 +231,9 @@ fn relaxation_after_step(m: &Material, v: &Viscoelastic, a_t: f64, t_c: f64) {
     // log-spaced times from 1e-7 s to 1e6 s, 4 per decade: uneven steps
     for i in 0..=52 {
         let t_next = 10f64.powf(-7.0 + 0.25 * i as f64);
-        let r = v.step_shifted(t_next - t, a_t).update(&f, &prev, &mut next);
+        let r = v
+            .step_shifted(t_next - t, a_t)
+            .update(0, &f, &prev, &mut next);
         t = t_next;
         let g = m.relaxation_at(t, t_c);
         worst = worst.max((r.tau[0][1] / GAMMA0 / g - 1.0).abs());
@@ -288,7 +290,7 @@ fn loaded(v: &Viscoelastic) -> (Vec<f64>, [[f64; 3]; 3]) {
         ]
     };
     for (s, dt) in [(0.5, 3e-3), (1.0, 1e-2), (0.8, 2e-2)] {
-        v.step(dt).update(&path(s), &prev, &mut next);
+        v.step(dt).update(0, &path(s), &prev, &mut next);
         std::mem::swap(&mut prev, &mut next);
     }
     (prev, path(0.9))
@@ -310,10 +312,10 @@ fn test_large_rigid_rotation_after_viscoelastic_history_rotates_the_stress_objec
     let law = v.step(5e-3);
     let len = v.history_len();
     let (mut n1, mut n2) = (vec![0.0; len], vec![0.0; len]);
-    let r1 = law.update(&f, &prev, &mut n1);
+    let r1 = law.update(0, &f, &prev, &mut n1);
     // a superposed rigid rotation F -> Q F: the reference-frame history and S do not change,
     // the Kirchhoff stress turns with Q; 1e-12 of G_0 is round-off
-    let r2 = law.update(&matmul(&q, &f), &prev, &mut n2);
+    let r2 = law.update(0, &matmul(&q, &f), &prev, &mut n2);
     let turned = matmul(&matmul(&q, &r1.tau), &transpose(&q));
     assert!(dist(&r2.tau, &turned, m.g0()) < 1e-12, "{:?}", r2.tau);
     let alg = matmul(&matmul(&q, &r1.tau_alg), &transpose(&q));
@@ -340,11 +342,11 @@ fn test_history_rotated_with_the_reference_frame_gives_the_rotated_stress() {
     let law = v.step(2e-3);
     let len = v.history_len();
     let (mut n1, mut n2) = (vec![0.0; len], vec![0.0; len]);
-    let r1 = law.update(&f, &prev, &mut n1);
+    let r1 = law.update(0, &f, &prev, &mut n1);
     let d1 = v.dissipation_rate(v.a_t, &n1);
     rotate_history(&mut prev, &r);
     let f_rot = matmul(&matmul(&r, &f), &transpose(&r));
-    let r2 = law.update(&f_rot, &prev, &mut n2);
+    let r2 = law.update(0, &f_rot, &prev, &mut n2);
     let turned = matmul(&matmul(&r, &r1.tau), &transpose(&r));
     assert!(dist(&r2.tau, &turned, m.g0()) < 1e-12, "{:?}", r2.tau);
     // the new history is the rotated new history, the dissipation the same

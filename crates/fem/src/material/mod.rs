@@ -60,9 +60,11 @@ pub trait Constitutive {
     fn bulk_modulus(&self) -> f64;
     /// Number of history values (f64) per Gauss point; fixed for a law.
     fn history_len(&self) -> usize;
-    /// Update one Gauss point: deformation gradient `f`, previous history `prev`, new
-    /// history written to `next` (both `history_len()` long). No allocation.
-    fn update(&self, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress;
+    /// Update Gauss point `q` of its element (a law whose step differs between points uses
+    /// it, as the transport of steady rolling does): deformation gradient `f`, previous
+    /// history `prev`, new history written to `next` (both `history_len()` long). No
+    /// allocation.
+    fn update(&self, q: usize, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress;
     /// Dissipation rate of a Gauss point with history `hist` (as `update` wrote it), W per m^3
     /// of reference volume; zero for an elastic law.
     fn dissipation_rate(&self, hist: &[f64]) -> f64;

@@ -67,7 +67,7 @@ impl Constitutive for NeoHooke {
         0
     }
 
-    fn update(&self, f: &M3, _prev: &[f64], _next: &mut [f64]) -> PointStress {
+    fn update(&self, _q: usize, f: &M3, _prev: &[f64], _next: &mut [f64]) -> PointStress {
         let mut b: M3 = [[0.0; 3]; 3];
         for i in 0..3 {
             for j in 0..3 {

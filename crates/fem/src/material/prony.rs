@@ -133,6 +133,11 @@ impl Viscoelastic {
         self.n
     }
 
+    /// Relaxation time of term `k` on the master curve (at T_ref), s.
+    pub fn relaxation_time_s(&self, k: usize) -> f64 {
+        self.tau_ref_s[..self.n][k]
+    }
+
     /// Values per Gauss point: 6 (1 + terms).
     pub fn history_len(&self) -> usize {
         6 * (1 + self.n)
@@ -225,7 +230,7 @@ impl Constitutive for ViscoelasticStep<'_> {
         self.mat.history_len()
     }
 
-    fn update(&self, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress {
+    fn update(&self, _q: usize, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress {
         let m = self.mat;
         let len = m.history_len();
         let (prev, next) = (&prev[..len], &mut next[..len]);

@@ -179,6 +179,7 @@ pub fn solid_element_with<E: Reference<N, 3>, const N: usize, M: Constitutive>(
             Volumetric::PerPoint => kb * jf * jf,
         };
         let r = mat.update(
+            q,
             &fmat[q],
             &hist.prev[q * hl..(q + 1) * hl],
             &mut hist.next[q * hl..(q + 1) * hl],
