@@ -25,6 +25,14 @@ cargo build --release -q -p tire-static
 "$BIN/tire-static" --preset piarc-165r15 \
   --material "$MATERIAL" --pressure 200kPa --loads 1200,2000,3000,4000N --out "$OUT/static"
 echo "study: footprints in $OUT/static/footprints.csv"
+# --- Stage 3 (rolling): steady-state rolling of the PIARC tire at 70 km/h (tire-roll steady) ---
+# Free rolling on a road of interface mu = 1.0 from the 4 kN footprint (its tire_mesh.ron beside
+# it), then a braking sweep by continuation; the rubber is the fitted material at the
+# footprint's temperature.
+cargo build --release -q --bin tire-roll
+"$BIN/tire-roll" steady --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
+    --speed 70km/h --mu 1.0 --slip-ratios 0,0.05,...,0.2 --out "$OUT/roll"
+echo "study: rolling points in $OUT/roll/operating_points.csv"
 # --- pave-surface: the four mixes of the thesis on the default patch, then the CT path -------
 cargo build --release -q --bin pave-surface
 for mix in SMA UTS PA AC-10; do

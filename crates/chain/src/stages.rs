@@ -193,7 +193,10 @@ pub const STAGES: &[Stage] = &[
 ];
 
 /// Stages of the design that are not built yet; a run names them instead of pretending.
-pub const NOT_BUILT: &[&str] = &["tire-roll", "dissipate"];
+pub const NOT_BUILT: &[&str] = &[
+    "tire-roll (steady rolling runs on its own as `tire-roll steady`; not chained yet)",
+    "dissipate",
+];
 
 /// The stage called `name`.
 pub fn stage(name: &str) -> Option<&'static Stage> {

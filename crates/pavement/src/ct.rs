@@ -416,10 +416,10 @@ mod tests {
             pgm.extend([10u8; 16]);
             std::fs::write(dir.join(format!("slice_{k:04}.pgm")), pgm).unwrap();
         }
-        let e = read_stack(&dir, 1e-4, (70, 155), 4)
-            .err()
-            .expect("refused")
-            .to_string();
+        let Err(e) = read_stack(&dir, 1e-4, (70, 155), 4) else {
+            panic!("an all-void stack must be refused");
+        };
+        let e = e.to_string();
         assert!(e.contains("void") && e.contains("--thresholds"), "{e}");
         std::fs::remove_dir_all(dir).unwrap();
     }

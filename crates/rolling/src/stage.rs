@@ -97,7 +97,11 @@ impl Config {
                 ),
             );
         }
-        if let Some(a) = self.slip_angles_deg.iter().find(|a| !(a.abs() <= 45.0)) {
+        if let Some(a) = self
+            .slip_angles_deg
+            .iter()
+            .find(|a| a.is_nan() || a.abs() > 45.0)
+        {
             return bad(
                 "--slip-angles",
                 format!("{a} deg: a slip angle lies within +-45 deg"),

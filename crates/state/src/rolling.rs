@@ -160,7 +160,7 @@ impl Rolling {
                 "speed_m_s and omega_rad_s must be > 0 (a tire rolling forward)",
             ));
         }
-        if !(-1.0..=1.0).contains(&op.slip_ratio) || !(op.mu >= 0.0) {
+        if !(-1.0..=1.0).contains(&op.slip_ratio) || op.mu.is_nan() || op.mu < 0.0 {
             return Err(StateError::invalid(
                 context,
                 "result.operating",

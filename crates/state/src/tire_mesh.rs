@@ -223,7 +223,7 @@ impl TireMesh {
                     ));
                 }
             }
-            if !(r.poisson > -1.0 && r.poisson < 0.5) || !l.angle_deg.is_finite() {
+            if !(r.poisson > -1.0 && r.poisson < 0.5 && l.angle_deg.is_finite()) {
                 return Err(StateError::invalid(
                     context,
                     format!("rebar[{}]", l.name),

@@ -315,10 +315,10 @@ mod tests {
             "conductivity: 1.0, conductivity_w_mk",
             1,
         );
-        let e = MaterialTable::parse("table.ron", &text)
-            .err()
-            .expect("refused")
-            .to_string();
+        let Err(e) = MaterialTable::parse("table.ron", &text) else {
+            panic!("a table with an unknown field must be refused");
+        };
+        let e = e.to_string();
         assert!(e.contains("table.ron") && e.contains("conductivity"), "{e}");
         let bom = format!("\u{feff}{MATERIALS_RON}");
         assert!(MaterialTable::parse("bom.ron", &bom).is_ok());
