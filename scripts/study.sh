@@ -30,9 +30,13 @@ echo "study: footprints in $OUT/static/footprints.csv"
 # it), then a braking sweep by continuation; the rubber is the fitted material at the
 # footprint's temperature.
 cargo build --release -q --bin tire-roll
-"$BIN/tire-roll" steady --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
-    --speed 70km/h --mu 1.0 --slip-ratios 0,0.05,...,0.2 --out "$OUT/roll"
-echo "study: rolling points in $OUT/roll/operating_points.csv"
+# (The frictional PIARC solve does not converge yet, issue 14: the study goes on without it.)
+if "$BIN/tire-roll" steady --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
+    --speed 70km/h --mu 1.0 --slip-ratios 0,0.05,...,0.2 --out "$OUT/roll"; then
+    echo "study: rolling points in $OUT/roll/operating_points.csv"
+else
+    echo "study: tire-roll stopped; how is recorded in $OUT/roll/rolling.ron"
+fi
 # --- pave-surface: the four mixes of the thesis on the default patch, then the CT path -------
 cargo build --release -q --bin pave-surface
 for mix in SMA UTS PA AC-10; do

@@ -107,6 +107,9 @@ pub struct PointResponse {
     pub dt_dx: [[f64; 3]; 3],
     /// dt_i/dw (Pa/m).
     pub dt_dw: [f64; 3],
+    /// dt_i/dt_prev_j (-): P in stick, (mu p / |t_trial|) (I - e e) P in slip (P the
+    /// projection on the tangent plane, e the slip direction), zero without friction.
+    pub dt_dprev: [[f64; 3]; 3],
 }
 
 #[inline]
@@ -140,6 +143,7 @@ pub fn frictional_point(
         dp_dw,
         dt_dx: [[0.0; 3]; 3],
         dt_dw: [0.0; 3],
+        dt_dprev: [[0.0; 3]; 3],
     };
     let Some(f) = friction else {
         return out;
@@ -166,6 +170,7 @@ pub fn frictional_point(
             }
             out.dt_dw[i] = kt * pz[i];
         }
+        out.dt_dprev = p_mat;
         return out;
     }
     // slip: return to the Coulomb cone (size > limit >= 0, so size > 0)
@@ -185,6 +190,7 @@ pub fn frictional_point(
         for j in 0..3 {
             let qp: f64 = (0..3).map(|m| q[i][m] * p_mat[m][j]).sum();
             out.dt_dx[i][j] = f.mu * e[i] * dp_dx[j] + ratio * kt * qp;
+            out.dt_dprev[i][j] = ratio * qp;
         }
         let qz: f64 = (0..3).map(|m| q[i][m] * pz[m]).sum();
         out.dt_dw[i] = f.mu * e[i] * dp_dw + ratio * kt * qz;
@@ -278,6 +284,19 @@ mod tests {
                 let fd = (ra.traction_pa[i] - rb.traction_pa[i]) / (2.0 * h);
                 let an = if j < 3 { r.dt_dx[i][j] } else { r.dt_dw[i] };
                 assert!((fd - an).abs() <= 1e-6 * scale, "dt{i}/d{j}: {fd} vs {an}");
+            }
+        }
+        // by the previous traction (dimensionless; steps of 1e-3 Pa)
+        let ht = 1e-3;
+        for j in 0..3 {
+            let (mut a, mut b) = (t_prev, t_prev);
+            a[j] += ht;
+            b[j] -= ht;
+            let (ra, rb) = (respond(&x0, &dx, w, &a, f), respond(&x0, &dx, w, &b, f));
+            for i in 0..3 {
+                let fd = (ra.traction_pa[i] - rb.traction_pa[i]) / (2.0 * ht);
+                let an = r.dt_dprev[i][j];
+                assert!((fd - an).abs() <= 1e-6, "dt{i}/dt_prev{j}: {fd} vs {an}");
             }
         }
     }

@@ -23,6 +23,8 @@ pub enum Command {
     Steady(SteadyArgs),
 }
 
+use crate::preconditioner::Kind;
+
 #[derive(clap::Args, Debug, Clone)]
 pub struct SteadyArgs {
     /// The static footprint (footprint.ron of tire-static; its tire_mesh.ron beside it).
@@ -62,12 +64,24 @@ pub struct SteadyArgs {
     /// Convergence tolerance on |R| relative to the force scale.
     #[arg(long)]
     pub tolerance: Option<f64>,
+    /// The factorisation that preconditions the Newton-Krylov solves: auto (LU below 30 000
+    /// unknowns, LBL^T of the symmetric part above), lu or symmetric.
+    #[arg(long, value_enum, default_value_t = PreconditionerArg::Auto)]
+    pub preconditioner: PreconditionerArg,
     /// No progress lines on stderr.
     #[arg(long)]
     pub quiet: bool,
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
+}
+
+/// The `--preconditioner` choices.
+#[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PreconditionerArg {
+    Auto,
+    Lu,
+    Symmetric,
 }
 
 /// Expand `first,second,...,last` into the arithmetic range; other lists are returned as
@@ -137,6 +151,11 @@ impl SteadyArgs {
         if let Some(t) = self.tolerance {
             cfg.options.tolerance = t;
         }
+        cfg.options.preconditioner = match self.preconditioner {
+            PreconditionerArg::Auto => Kind::Auto,
+            PreconditionerArg::Lu => Kind::Lu,
+            PreconditionerArg::Symmetric => Kind::SymmetricPart,
+        };
         cfg.quiet = self.quiet;
         Ok(cfg)
     }

@@ -10,16 +10,28 @@
 //! t_trial = t_up + k_T Delta s sticks while |t_trial| <= mu p and is returned to the Coulomb
 //! cone otherwise, t = mu p t_trial / |t_trial| (thesis eq. 4.20-4.23: elastic stick with the
 //! tangential penalty k_T, slip rule normal to the cone). The normal pressure p is the road's
-//! penalty law of the penetration g = z_road - x_z. A node whose upstream node is not in
-//! contact starts from t_up = 0. The frictional power of the node is mu p A |slip| / dt, the
-//! slip being the part of Delta s not taken up elastically, (|t_trial| - mu p) / k_T.
+//! penalty law of the penetration g = z_road - x_z. The first candidate node of a ring starts
+//! from t_up = 0. The frictional power of the node is mu p A |slip| / dt, the slip being the
+//! part of Delta s not taken up elastically, (|t_trial| - mu p) / k_T.
 //!
-//! Local dofs: [road (3), upstream node (3), node (3)]; the force on the tire node is
-//! F = A (t_x, t_y, p) and R gets +F on the road's dofs and -F on the node's.
+//! The recursion makes the traction at a node a function of every node upstream of it (in
+//! stick it telescopes to k_T times the node's displacement since it entered the contact), so
+//! its Jacobian would couple whole rings. Instead each contact node carries its traction as
+//! unknowns, in length units s = t / k_T (m, the elastic stick displacement, so that they scale
+//! like the displacements), with the equation of the recursion
+//!
+//! g = A (k_T s - t_map(s_up, x_up, x, w)) = 0    (N),
+//!
+//! t_map the return mapping above from the upstream node's unknowns s_up. Every equation is
+//! then local and the tangent exact. The force of the road on the tire node is
+//! F = A (p n - k_T s).
+//!
+//! Local dofs: [road (3), upstream node (3), node (3), s (3), s_up (3, when the node has an
+//! upstream contact node)]; R gets +F on the road's dofs, -F on the node's and g on s.
 
 use crate::drive::Drive;
-use roadgrip_mechanics::contact::{frictional_point, Friction, PenaltyLaw};
-use roadgrip_mechanics::road::Road;
+use roadgrip_mechanics::contact::{frictional_point, Friction, PenaltyLaw, PointResponse};
+use roadgrip_mechanics::road::{Road, RoadPoint};
 
 /// The contact state of one node.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -28,8 +40,6 @@ pub struct ContactPoint {
     pub pressure: f64,
     /// Tangential traction the tire puts on the road (x, y, z; the history), Pa.
     pub traction: [f64; 3],
-    /// The upstream traction it came from, Pa.
-    pub traction_up: [f64; 3],
     pub sticking: bool,
     /// Frictional power, W.
     pub friction_w: f64,
@@ -37,85 +47,136 @@ pub struct ContactPoint {
     pub force: [f64; 3],
 }
 
-/// Evaluate a contact node with reference area `area` (m^2), `dphi` (rad) from its upstream
-/// node, positions `x_up` and `x` (m), road displacement `w` (m) and upstream traction `t_up`
-/// (Pa); writes the local residual and tangent (9 and 81 entries, dofs [road, upstream, node])
-/// into `out` when given.
-#[allow(clippy::too_many_arguments)]
+/// The positions and unknowns one contact node's equations read.
+#[derive(Debug, Clone, Copy)]
+pub struct NodeState<'a> {
+    /// Reference area, m^2.
+    pub area: f64,
+    /// Angle from the upstream node, rad.
+    pub dphi: f64,
+    /// Upstream and own position, m.
+    pub x_up: &'a [f64; 3],
+    pub x: &'a [f64; 3],
+    /// Road displacement, m.
+    pub w: &'a [f64; 3],
+    /// Own traction unknowns s = t / k_T and the upstream node's (None: the ring's first), m.
+    pub s: &'a [f64; 3],
+    pub s_up: Option<&'a [f64; 3]>,
+}
+
+/// Evaluate a contact node; writes the local residual and tangent (12 or 15 local dofs, see
+/// the module documentation; 15 when `st.s_up` is given; the residual's length is the local
+/// size, further dofs left zero) into `out` when given.
 pub fn steady_contact(
     road: &Road,
     law: &PenaltyLaw,
     drive: &Drive,
-    area: f64,
-    dphi: f64,
-    x_up: &[f64; 3],
-    x: &[f64; 3],
-    w: &[f64; 3],
-    t_up: &[f64; 3],
+    st: &NodeState<'_>,
     out: Option<(&mut [f64], Option<&mut [f64]>)>,
 ) -> ContactPoint {
-    let dt = drive.time_for(dphi);
-    let v = drive.road_velocity();
-    let q = road.gap_and_normal(x, w);
-    let dx_rel = [
-        x[0] - x_up[0] - v[0] * dt,
-        x[1] - x_up[1] - v[1] * dt,
-        x[2] - x_up[2],
-    ];
-    let friction = Friction {
-        mu: drive.mu,
-        stick_penalty_pa_m: drive.stick_stiffness_pa_m,
-    };
-    let r = frictional_point(&q, &dx_rel, t_up, law, Some(&friction));
+    let kt = drive.stick_stiffness_pa_m;
+    let dt = drive.time_for(st.dphi);
+    let (q, r) = map_traction(road, law, drive, st);
     let n = q.normal;
     let p = r.pressure_pa;
-    let t = r.traction_pa;
-    // force of the road on the tire: A (p n - t)
+    let t = st.s.map(|c| kt * c);
+    let area = st.area;
+    // force of the road on the tire: A (p n - k_T s)
     let force: [f64; 3] = std::array::from_fn(|i| area * (p * n[i] - t[i]));
     if let Some((res, k)) = out {
+        // local dofs: 12 or 15, or more when the item holds further nodes (left zero)
+        let nd = res.len();
         res.iter_mut().for_each(|v| *v = 0.0);
         for i in 0..3 {
             res[i] = force[i];
             res[6 + i] = -force[i];
+            res[9 + i] = area * (t[i] - r.traction_pa[i]);
         }
         if let Some(k) = k {
             k.iter_mut().for_each(|v| *v = 0.0);
-            // the kinematic part of dt/dx (through dx_rel, which x_up enters with a minus):
-            // dt/dx less the pressure's part mu t^ (x) dp/dx when sliding
-            let size = (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+            // the kinematic part of dt_map/dx (through dx_rel, which x_up enters with a
+            // minus): dt_map/dx less the pressure's part mu t^ (x) dp/dx when sliding
+            let tm = r.traction_pa;
+            let size = (tm[0] * tm[0] + tm[1] * tm[1] + tm[2] * tm[2]).sqrt();
             let mut dt_kin = r.dt_dx;
             if r.sliding && size > 0.0 {
                 for i in 0..3 {
                     for j in 0..3 {
-                        dt_kin[i][j] -= drive.mu * t[i] / size * r.dp_dx[j];
+                        dt_kin[i][j] -= drive.mu * tm[i] / size * r.dp_dx[j];
                     }
                 }
             }
-            // dF/d(local dof): road (0..3, only w_z moves the plane), upstream (3..6), node
-            let mut df = [[0.0f64; 9]; 3];
             for i in 0..3 {
-                df[i][2] = area * (n[i] * r.dp_dw - r.dt_dw[i]);
+                // F = A (p n - k_T s): by w_z, x and s
+                let df_w = area * n[i] * r.dp_dw;
+                k[i * nd + 2] = df_w;
+                k[(6 + i) * nd + 2] = -df_w;
                 for j in 0..3 {
-                    df[i][3 + j] = area * dt_kin[i][j];
-                    df[i][6 + j] = area * (n[i] * r.dp_dx[j] - r.dt_dx[i][j]);
+                    let df_x = area * n[i] * r.dp_dx[j];
+                    k[i * nd + 6 + j] = df_x;
+                    k[(6 + i) * nd + 6 + j] = -df_x;
                 }
-            }
-            for i in 0..3 {
-                for col in 0..9 {
-                    k[i * 9 + col] = df[i][col];
-                    k[(6 + i) * 9 + col] = -df[i][col];
+                k[i * nd + 9 + i] = -area * kt;
+                k[(6 + i) * nd + 9 + i] = area * kt;
+                // g = A (k_T s - t_map)
+                let row = (9 + i) * nd;
+                k[row + 2] = -area * r.dt_dw[i];
+                for j in 0..3 {
+                    k[row + 3 + j] = area * dt_kin[i][j];
+                    k[row + 6 + j] = -area * r.dt_dx[i][j];
+                    if st.s_up.is_some() {
+                        k[row + 12 + j] = -area * kt * r.dt_dprev[i][j];
+                    }
                 }
+                k[row + 9 + i] += area * kt;
             }
         }
     }
     ContactPoint {
         pressure: p,
         traction: t,
-        traction_up: *t_up,
         sticking: p > 0.0 && !r.sliding,
         friction_w: area * r.dissipation_j_m2 / dt,
         force,
     }
+}
+
+/// The traction the recursion gives a node (its own unknowns ignored), Pa: to start the
+/// unknowns of a ring from a displacement field, node by node downstream.
+pub fn mapped_traction(
+    road: &Road,
+    law: &PenaltyLaw,
+    drive: &Drive,
+    st: &NodeState<'_>,
+) -> [f64; 3] {
+    map_traction(road, law, drive, st).1.traction_pa
+}
+
+/// The road below the node and the return mapping from the upstream traction k_T s_up over
+/// the node's slip increment.
+fn map_traction(
+    road: &Road,
+    law: &PenaltyLaw,
+    drive: &Drive,
+    st: &NodeState<'_>,
+) -> (RoadPoint, PointResponse) {
+    let dt = drive.time_for(st.dphi);
+    let v = drive.road_velocity();
+    let (x, x_up) = (st.x, st.x_up);
+    let q = road.gap_and_normal(x, st.w);
+    let dx_rel = [
+        x[0] - x_up[0] - v[0] * dt,
+        x[1] - x_up[1] - v[1] * dt,
+        x[2] - x_up[2],
+    ];
+    let kt = drive.stick_stiffness_pa_m;
+    let friction = Friction {
+        mu: drive.mu,
+        stick_penalty_pa_m: kt,
+    };
+    let t_up = st.s_up.map_or([0.0; 3], |s| s.map(|c| kt * c));
+    let r = frictional_point(&q, &dx_rel, &t_up, law, Some(&friction));
+    (q, r)
 }
 
 #[cfg(test)]
@@ -141,59 +202,55 @@ mod tests {
     }
 
     /// Central differences of the local residual against the tangent, at a state chosen by
-    /// the upstream traction: stick (small), slip (large), inside the smoothing band.
+    /// the upstream traction: stick (small), slip (large), inside the smoothing band; with
+    /// and without an upstream contact node.
     fn fd_check(t_up: [f64; 2], gap_offset: f64) {
         let d = drive(0.8);
-        let t_up = [t_up[0], t_up[1], 0.0];
-        let area = 4.0e-5;
-        let dphi = 0.01;
-        let x_up = [0.003, 0.01, -0.2899];
-        let x = [0.0, 0.0101, -0.29 - gap_offset];
-        let w = 1.0e-6;
-        // local dofs: road (3), up (3), node (3)
-        let pack = |y: &[f64; 9]| -> ([f64; 3], [f64; 3], f64) {
-            (
-                [x_up[0] + y[3], x_up[1] + y[4], x_up[2] + y[5]],
-                [x[0] + y[6], x[1] + y[7], x[2] + y[8]],
-                w + y[2],
-            )
-        };
-        let eval = |y: &[f64; 9], r: &mut [f64], k: Option<&mut [f64]>| {
-            let (a, b, ww) = pack(y);
-            let wv = [0.0, 0.0, ww];
-            steady_contact(
-                &ROAD,
-                &LAW,
-                &d,
-                area,
-                dphi,
-                &a,
-                &b,
-                &wv,
-                &t_up,
-                Some((r, k)),
-            )
-        };
-        let mut r = [0.0; 9];
-        let mut k = [0.0; 81];
-        let cp = eval(&[0.0; 9], &mut r, Some(&mut k));
-        assert!(cp.pressure > 0.0);
-        let scale = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        let h = 1e-10;
-        for col in 0..9 {
-            let (mut yp, mut ym) = ([0.0; 9], [0.0; 9]);
-            yp[col] = h;
-            ym[col] = -h;
-            let (mut rp, mut rm) = ([0.0; 9], [0.0; 9]);
-            eval(&yp, &mut rp, None);
-            eval(&ym, &mut rm, None);
-            for row in 0..9 {
-                let fd = (rp[row] - rm[row]) / (2.0 * h);
-                assert!(
-                    (fd - k[row * 9 + col]).abs() <= 1e-5 * scale,
-                    "K[{row}][{col}]: {} vs FD {fd} (t_up {t_up:?})",
-                    k[row * 9 + col]
-                );
+        let kt = d.stick_stiffness_pa_m;
+        for with_up in [true, false] {
+            let nd = if with_up { 15 } else { 12 };
+            let x_up = [0.003, 0.01, -0.2899];
+            let x = [0.0, 0.0101, -0.29 - gap_offset];
+            let s_up0 = [t_up[0] / kt, t_up[1] / kt, 0.0];
+            let s0 = [1.1e-4, -2.0e-5, 0.0];
+            let eval = |y: &[f64; 15], r: &mut [f64], k: Option<&mut [f64]>| {
+                let a = [x_up[0] + y[3], x_up[1] + y[4], x_up[2] + y[5]];
+                let b = [x[0] + y[6], x[1] + y[7], x[2] + y[8]];
+                let s = [s0[0] + y[9], s0[1] + y[10], s0[2] + y[11]];
+                let su = [s_up0[0] + y[12], s_up0[1] + y[13], s_up0[2] + y[14]];
+                let w = [0.0, 0.0, 1.0e-6 + y[2]];
+                let st = NodeState {
+                    area: 4.0e-5,
+                    dphi: 0.01,
+                    x_up: &a,
+                    x: &b,
+                    w: &w,
+                    s: &s,
+                    s_up: with_up.then_some(&su),
+                };
+                steady_contact(&ROAD, &LAW, &d, &st, Some((r, k)))
+            };
+            let mut r = [0.0; 15];
+            let mut k = [0.0; 225];
+            let cp = eval(&[0.0; 15], &mut r[..nd], Some(&mut k[..nd * nd]));
+            assert!(cp.pressure > 0.0);
+            let scale = k.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let h = 1e-10;
+            for col in 0..nd {
+                let (mut yp, mut ym) = ([0.0; 15], [0.0; 15]);
+                yp[col] = h;
+                ym[col] = -h;
+                let (mut rp, mut rm) = ([0.0; 15], [0.0; 15]);
+                eval(&yp, &mut rp[..nd], None);
+                eval(&ym, &mut rm[..nd], None);
+                for row in 0..nd {
+                    let fd = (rp[row] - rm[row]) / (2.0 * h);
+                    assert!(
+                        (fd - k[row * nd + col]).abs() <= 1e-5 * scale,
+                        "K[{row}][{col}]: {} vs FD {fd} (t_up {t_up:?}, upstream {with_up})",
+                        k[row * nd + col]
+                    );
+                }
             }
         }
     }
@@ -219,9 +276,22 @@ mod tests {
         let d = drive(0.8);
         let dphi = 0.01;
         let x = [0.0, 0.0, -0.29 - 4.0e-5];
-        let cp = steady_contact(
-            &ROAD, &LAW, &d, 1e-4, dphi, &x, &x, &[0.0; 3], &[0.0; 3], None,
-        );
+        let mut st = NodeState {
+            area: 1e-4,
+            dphi,
+            x_up: &x,
+            x: &x,
+            w: &[0.0; 3],
+            s: &[0.0; 3],
+            s_up: None,
+        };
+        // the unknowns at their solution: the mapped traction
+        let t = mapped_traction(&ROAD, &LAW, &d, &st);
+        let s = t.map(|c| c / d.stick_stiffness_pa_m);
+        st.s = &s;
+        let mut r = [0.0; 12];
+        let cp = steady_contact(&ROAD, &LAW, &d, &st, Some((&mut r, None)));
+        assert!(r[9..].iter().all(|g| g.abs() < 1e-12), "{r:?}");
         assert!(!cp.sticking);
         let v = d.road_velocity();
         let vn = v[0].hypot(v[1]);

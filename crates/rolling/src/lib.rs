@@ -12,7 +12,7 @@
 //! Reading order: [`streamline`] and [`points`] (the rings as streamlines), [`inertia`]
 //! (convective inertia), [`transport`] (viscoelastic history along the rings), [`friction`]
 //! (frictional contact along the tread rings), [`problem`] (the residual and tangent),
-//! [`krylov`] and [`newton_krylov`] (the solver), [`steady`] (operating points, free rolling),
+//! [`krylov`], [`preconditioner`] and [`newton_krylov`] (the solver), [`steady`] (operating points, free rolling),
 //! [`stage`] (the `tire-roll steady` stage: config, run, outputs).
 
 pub mod cli;
@@ -23,6 +23,7 @@ pub mod krylov;
 pub mod newton_krylov;
 pub mod output;
 pub mod points;
+pub mod preconditioner;
 pub mod problem;
 pub mod section;
 pub mod stage;

@@ -12,7 +12,8 @@
 //! on |R| guards each correction.
 
 use crate::krylov::gmres;
-use roadgrip_fem::sparse::{CscMatrix, DirectSolver};
+use crate::preconditioner::{Kind, Preconditioner};
+use roadgrip_fem::sparse::CscMatrix;
 use std::time::Instant;
 
 /// A steady problem: residual, local tangent, the dofs held at their current values.
@@ -25,8 +26,24 @@ pub trait SteadyProblem {
     fn residual(&mut self, u: &[f64], r: &mut [f64]) -> Result<f64, String>;
     /// The local tangent at `u` into `k` (on the problem's pattern).
     fn tangent(&mut self, u: &[f64], k: &mut CscMatrix) -> Result<(), String>;
-    /// Called after an accepted correction (progress reporting), with |R| and the iteration.
-    fn progress(&mut self, _iteration: usize, _residual: f64) {}
+    /// Called before each correction and at the end (progress reporting).
+    fn progress(&mut self, _state: &Progress) {}
+}
+
+/// Where a solve is: the correction about to be made (or the last one), |R| and the work so
+/// far.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    pub iteration: usize,
+    /// |R_free|, N.
+    pub residual: f64,
+    /// The convergence target |R_free|, N.
+    pub target: f64,
+    /// J-products of the last correction's GMRES.
+    pub krylov: usize,
+    /// Step length the line search accepted for the last correction (0: none).
+    pub step: f64,
+    pub factorisations: usize,
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -40,17 +57,20 @@ pub struct Options {
     pub max_krylov: usize,
     /// Renew the factorisation when a GMRES solve needed more products than this.
     pub refactor_after: usize,
+    /// The factorisation that preconditions GMRES.
+    pub preconditioner: Kind,
 }
 
 impl Default for Options {
     fn default() -> Self {
         Options {
-            tolerance: 1e-6,
-            max_newton: 30,
-            forcing: 1e-3,
+            tolerance: 1e-5,
+            max_newton: 40,
+            forcing: 0.1,
             restart: 40,
             max_krylov: 120,
             refactor_after: 25,
+            preconditioner: Kind::default(),
         }
     }
 }
@@ -105,12 +125,12 @@ fn free_norm(r: &[f64], fixed: &[bool]) -> f64 {
 fn factor<P: SteadyProblem>(
     p: &mut P,
     x: &[f64],
-    linear: &mut DirectSolver,
-    k: &mut CscMatrix,
+    pre: &mut Preconditioner,
     is_fixed: &[bool],
     rep: &mut Report,
 ) -> Result<(), NkError> {
     let t = Instant::now();
+    let k: &mut CscMatrix = &mut pre.k;
     p.tangent(x, k).map_err(NkError::Problem)?;
     let diag = k
         .diagonal()
@@ -123,21 +143,20 @@ fn factor<P: SteadyProblem>(
             k.constrain(d, 0.0, diag, &mut rhs);
         }
     }
-    linear
-        .factor(k)
-        .map_err(|e| NkError::Linear(e.to_string()))?;
+    pre.factor().map_err(|e| NkError::Linear(e.to_string()))?;
     rep.factorisations += 1;
     rep.factor_s += t.elapsed().as_secs_f64();
     Ok(())
 }
 
-/// Solve R(u) = 0 from `u` (updated in place) with the factorisation `linear` of the tangent
-/// `k` (both on the problem's pattern).
+/// Solve R(u) = 0 from `u` (updated in place), preconditioned by `pre` (on the problem's
+/// pattern). `factored` says whether `pre` holds a usable factorisation already (from the
+/// previous operating point); if not, the first correction factors.
 pub fn solve<P: SteadyProblem>(
     problem: &mut P,
     u: &mut [f64],
-    linear: &mut DirectSolver,
-    k: &mut CscMatrix,
+    pre: &mut Preconditioner,
+    factored: bool,
     options: &Options,
 ) -> Result<Report, NkError> {
     let n = problem.n_dofs();
@@ -163,14 +182,25 @@ pub fn solve<P: SteadyProblem>(
     let scale = eval(problem, u, &mut r, &mut rep).map_err(NkError::Problem)?;
     let reference = scale.max(1e-30);
     let mut rn = free_norm(&r, &is_fixed);
-    factor(problem, u, linear, k, &is_fixed, &mut rep)?;
+    let target = options.tolerance * reference;
+    if !factored && rn > target {
+        factor(problem, u, pre, &is_fixed, &mut rep)?;
+    }
     let mut du = vec![0.0; n];
     let mut trial = vec![0.0; n];
     let mut forcing = options.forcing.max(1e-8);
+    let (mut last_krylov, mut last_step) = (0, 0.0);
     for it in 0..options.max_newton {
         rep.residuals.push(rn);
-        problem.progress(it, rn);
-        if rn <= options.tolerance * reference {
+        problem.progress(&Progress {
+            iteration: it,
+            residual: rn,
+            target,
+            krylov: last_krylov,
+            step: last_step,
+            factorisations: rep.factorisations,
+        });
+        if rn <= target {
             rep.newton = it;
             rep.converged = true;
             return Ok(rep);
@@ -189,7 +219,7 @@ pub fn solve<P: SteadyProblem>(
             let mut r_shift = vec![0.0; n];
             let problem_ref = &mut *problem;
             let rep_ref = &mut rep;
-            let linear_ref = &*linear;
+            let pre_ref = &*pre;
             gmres(
                 &b,
                 &mut du,
@@ -221,7 +251,7 @@ pub fn solve<P: SteadyProblem>(
                 },
                 |v, out| {
                     out.copy_from_slice(v);
-                    linear_ref.solve(out);
+                    pre_ref.apply(out);
                 },
                 forcing,
                 options.restart,
@@ -233,6 +263,8 @@ pub fn solve<P: SteadyProblem>(
             return Err(NkError::Problem(e));
         }
         rep.krylov += gm.iterations;
+        last_krylov = gm.iterations;
+        last_step = 0.0;
         // backtracking line search on |R|
         let mut step = 1.0;
         let mut accepted = false;
@@ -248,6 +280,7 @@ pub fn solve<P: SteadyProblem>(
                     let ratio = tn / rn;
                     rn = tn;
                     accepted = true;
+                    last_step = step;
                     // Eisenstat-Walker (choice 2), bounded
                     forcing = (0.9 * ratio * ratio).clamp(1e-6, options.forcing.max(1e-6));
                     break;
@@ -256,7 +289,7 @@ pub fn solve<P: SteadyProblem>(
             step *= 0.5;
         }
         if !accepted || gm.iterations > options.refactor_after || !gm.converged {
-            factor(problem, u, linear, k, &is_fixed, &mut rep)?;
+            factor(problem, u, pre, &is_fixed, &mut rep)?;
         }
         if !accepted && step < 0.01 {
             // one more chance with the fresh factorisation; give up if it failed before
@@ -267,7 +300,15 @@ pub fn solve<P: SteadyProblem>(
     }
     rep.newton = rep.residuals.len();
     rep.residuals.push(rn);
-    let converged = rn <= options.tolerance * reference;
+    problem.progress(&Progress {
+        iteration: rep.newton,
+        residual: rn,
+        target,
+        krylov: last_krylov,
+        step: last_step,
+        factorisations: rep.factorisations,
+    });
+    let converged = rn <= target;
     rep.converged = converged;
     if converged {
         Ok(rep)

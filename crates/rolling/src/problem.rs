@@ -4,13 +4,15 @@
 //! transported along the tread rings), its local tangent, and what the solution yields: the
 //! wrench on the tire, the axle torque, the dissipation and the contact fields.
 //!
-//! Unknowns: the nodal displacements (3 per node) and the road's reference node (its height
-//! free, the wheel load prescribed as its upward force: load control); the rim is held.
+//! Unknowns: the nodal displacements (3 per node), the road's reference node (its height
+//! free, the wheel load prescribed as its upward force: load control; the rim is held) and,
+//! per contact node, its tangential traction in length units s = t / k_T (3, after the road
+//! node: see [`crate::friction`]).
 
 use crate::drive::Drive;
-use crate::friction::{steady_contact, ContactPoint};
+use crate::friction::{mapped_traction, steady_contact, ContactPoint, NodeState};
 use crate::inertia::inertia_element;
-use crate::newton_krylov::SteadyProblem;
+use crate::newton_krylov::{Progress, SteadyProblem};
 use crate::points::PointStreams;
 use crate::streamline::Streamlines;
 use crate::transport::{transport, ElementSteps, PointSteps, Transported};
@@ -56,6 +58,13 @@ pub struct Rolling<'m> {
     pub streams: PointStreams,
     /// Contact rings: indices into the contact set, in flow order from the ring's upstream end.
     pub contact_rings: Vec<Vec<usize>>,
+    /// Per contact node: the contact node upstream of it on its ring (None: the ring's first).
+    contact_up: Vec<Option<usize>>,
+    /// Per contact node: the node upstream of its ring's first contact node (where the ring
+    /// enters the contact zone).
+    contact_entry: Vec<u32>,
+    /// Nodes of the model (its road node included): the traction unknowns follow them.
+    n_model_nodes: usize,
     items: Vec<Item>,
     item_ptr: Vec<usize>,
     item_nodes: Vec<u32>,
@@ -68,7 +77,16 @@ pub struct Rolling<'m> {
     pub transported: Transported,
     /// The contact state at the last residual, per contact node.
     pub contact: Vec<ContactPoint>,
+    /// The viscoelastic rubber's bulk modulus when it is not yet the law's, Pa: the
+    /// continuation from a static footprint computed with another one
+    /// ([`crate::steady::roll_up`]); `None`: the law's.
+    pub bulk_modulus_pa: Option<f64>,
+    /// Told where each solve is (progress lines); none by default.
+    pub on_progress: Option<ProgressSink<'m>>,
 }
+
+/// Where the solver's progress goes.
+pub type ProgressSink<'m> = Box<dyn FnMut(&Progress) + Send + Sync + 'm>;
 
 /// What goes wrong building the rolling model.
 #[derive(Debug, thiserror::Error)]
@@ -130,15 +148,41 @@ impl<'m> Rolling<'m> {
         for (i, f) in model.pressure_faces.iter().enumerate() {
             push(Item::Pressure(i), f.nodes());
         }
-        if let (Some(c), Some(road)) = (&model.contact, model.road_node()) {
-            for (i, &n) in c.nodes.iter().enumerate() {
-                push(
-                    Item::Contact(i),
-                    &[road as u32, rings.node_upstream[n as usize], n],
-                );
+        let n_model_nodes = model.n_dofs() / 3;
+        let n_contact = match (&model.contact, model.road_node()) {
+            (Some(c), Some(_)) => c.nodes.len(),
+            _ => 0,
+        };
+        let mut contact_up = vec![None; n_contact];
+        let mut contact_entry = vec![0u32; n_contact];
+        if let Some(c) = &model.contact {
+            for (i, &n) in c.nodes.iter().take(n_contact).enumerate() {
+                contact_entry[i] = rings.node_upstream[n as usize];
+            }
+            for list in &contact_rings {
+                let entry = rings.node_upstream[c.nodes[list[0]] as usize];
+                for k in 0..list.len() {
+                    contact_entry[list[k]] = entry;
+                    if k > 0 {
+                        contact_up[list[k]] = Some(list[k - 1]);
+                    }
+                }
             }
         }
-        let n_nodes = model.n_dofs() / 3;
+        if let (Some(c), Some(road)) = (&model.contact, model.road_node()) {
+            for (i, &n) in c.nodes.iter().enumerate() {
+                let own = (n_model_nodes + i) as u32;
+                let up = rings.node_upstream[n as usize];
+                // the entry node joins the pattern for the preconditioner's Schur complement
+                let mut nodes = vec![road as u32, up, n, own];
+                if let Some(j) = contact_up[i] {
+                    nodes.push((n_model_nodes + j) as u32);
+                    nodes.push(contact_entry[i]);
+                }
+                push(Item::Contact(i), &nodes);
+            }
+        }
+        let n_nodes = n_model_nodes + n_contact;
         let slices = || (0..items.len()).map(|e| &item_nodes[item_ptr[e]..item_ptr[e + 1]]);
         let pattern = Arc::new(SparsityPattern::from_elements(n_nodes, 3, slices()));
         let positions = ElementPositions::new(&pattern, 3, slices());
@@ -148,7 +192,6 @@ impl<'m> Rolling<'m> {
         }
         fixed.sort_unstable();
         fixed.dedup();
-        let n_contact = model.contact.as_ref().map_or(0, |c| c.nodes.len());
         Ok(Rolling {
             model,
             rubber,
@@ -157,6 +200,9 @@ impl<'m> Rolling<'m> {
             rings,
             streams,
             contact_rings,
+            contact_up,
+            contact_entry,
+            n_model_nodes,
             items,
             item_ptr,
             item_nodes,
@@ -169,6 +215,8 @@ impl<'m> Rolling<'m> {
                 power_w: vec![],
             },
             contact: vec![ContactPoint::default(); n_contact],
+            bulk_modulus_pa: None,
+            on_progress: None,
         })
     }
 
@@ -177,7 +225,145 @@ impl<'m> Rolling<'m> {
         self.model.road_node().map(|r| 3 * r + 2)
     }
 
-    /// Sweep the transported quantities (viscoelastic history, contact tractions) for `u`.
+    /// Number of unknowns: the model's and the contact tractions.
+    pub fn n_unknowns(&self) -> usize {
+        3 * (self.n_model_nodes + self.contact.len())
+    }
+
+    /// Position of every node of the pattern for the fill-reducing ordering: the model's
+    /// nodes, NaN for the road's reference node, a traction unknown at its contact node.
+    pub fn node_coordinates(&self) -> Vec<[f64; 3]> {
+        let m = self.model;
+        let mut coords = m.nodes.clone();
+        coords.resize(self.n_model_nodes, [f64::NAN; 3]);
+        if let Some(c) = &m.contact {
+            coords.extend(
+                c.nodes
+                    .iter()
+                    .take(self.contact.len())
+                    .map(|&n| m.nodes[n as usize]),
+            );
+        }
+        coords
+    }
+
+    /// The traction unknowns as a chain for the preconditioner: (first dof, first dof of the
+    /// upstream node's), each ring in flow order.
+    pub fn traction_chain(&self) -> crate::preconditioner::Chain {
+        let mut done = vec![false; self.contact.len()];
+        let mut chain = Vec::with_capacity(self.contact.len());
+        for i in self
+            .contact_rings
+            .iter()
+            .flatten()
+            .copied()
+            .chain(0..self.contact.len())
+        {
+            if !std::mem::replace(&mut done[i], true) {
+                let n = self.model.contact.as_ref().map(|c| c.nodes[i] as usize);
+                chain.push(crate::preconditioner::ChainBlock {
+                    dof: self.traction_dof(i),
+                    upstream: self.contact_up[i].map(|j| self.traction_dof(j)),
+                    anchor: n.map(|n| {
+                        (
+                            3 * self.rings.node_upstream[n] as usize,
+                            3 * self.contact_entry[i] as usize,
+                        )
+                    }),
+                });
+            }
+        }
+        chain
+    }
+
+    /// The first unknown of contact node `i`'s traction.
+    fn traction_dof(&self, i: usize) -> usize {
+        3 * (self.n_model_nodes + i)
+    }
+
+    /// The full unknown vector from model displacements `u_model` (road node included): the
+    /// tractions the recursion gives along each ring from that displacement field.
+    pub fn initial_state(&self, u_model: &[f64]) -> Vec<f64> {
+        let mut u = u_model.to_vec();
+        u.resize(self.n_unknowns(), 0.0);
+        self.reset_tractions(&mut u);
+        u
+    }
+
+    /// Set the traction unknowns of `u` to what the recursion gives along each ring from its
+    /// displacements (downstream, node by node).
+    pub fn reset_tractions(&self, u: &mut [f64]) {
+        let m = self.model;
+        let (Some(c), Some(road)) = (&m.contact, m.road_node()) else {
+            return;
+        };
+        let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
+        let law = c.law();
+        let kt = self.drive.stick_stiffness_pa_m;
+        let mut done = vec![false; self.contact.len()];
+        let order = self
+            .contact_rings
+            .iter()
+            .flatten()
+            .copied()
+            .chain(0..self.contact.len());
+        for i in order {
+            if done[i] {
+                continue;
+            }
+            done[i] = true;
+            let n = c.nodes[i] as usize;
+            let up = self.rings.node_upstream[n] as usize;
+            let s_up = self.contact_up[i].map(|j| {
+                let d = self.traction_dof(j);
+                [u[d], u[d + 1], u[d + 2]]
+            });
+            let st = NodeState {
+                area: c.areas[i],
+                dphi: self.rings.node_dtheta[n],
+                x_up: &node_x(m, u, up),
+                x: &node_x(m, u, n),
+                w: &w,
+                s: &[0.0; 3],
+                s_up: s_up.as_ref(),
+            };
+            let t = mapped_traction(&c.road, &law, &self.drive, &st);
+            let d = self.traction_dof(i);
+            for k in 0..3 {
+                u[d + k] = t[k] / kt;
+            }
+        }
+    }
+
+    /// Contact node `i`'s equations' inputs from `u`, passed to `f`.
+    fn with_node_state<R>(&self, i: usize, u: &[f64], f: impl FnOnce(&NodeState<'_>) -> R) -> R {
+        let m = self.model;
+        let c = m
+            .contact
+            .as_ref()
+            .expect("contact nodes exist only with a road");
+        let road = m.road_node().expect("contact nodes exist only with a road");
+        let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
+        let n = c.nodes[i] as usize;
+        let up = self.rings.node_upstream[n] as usize;
+        let d = self.traction_dof(i);
+        let s = [u[d], u[d + 1], u[d + 2]];
+        let s_up = self.contact_up[i].map(|j| {
+            let d = self.traction_dof(j);
+            [u[d], u[d + 1], u[d + 2]]
+        });
+        f(&NodeState {
+            area: c.areas[i],
+            dphi: self.rings.node_dtheta[n],
+            x_up: &node_x(m, u, up),
+            x: &node_x(m, u, n),
+            w: &w,
+            s: &s,
+            s_up: s_up.as_ref(),
+        })
+    }
+
+    /// Sweep the transported quantities (viscoelastic history, contact state) for `u`.
     fn sweep(&mut self, u: &[f64]) {
         let m = self.model;
         if let Rubber::Viscoelastic { law, a_t } = &self.rubber {
@@ -197,31 +383,15 @@ impl<'m> Rolling<'m> {
                 &mut self.transported,
             );
         }
-        let (Some(c), Some(road)) = (&m.contact, m.road_node()) else {
+        let Some(c) = &m.contact else {
             return;
         };
-        let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
         let law = c.law();
-        for ring in &self.contact_rings {
-            let mut t_up = [0.0; 3];
-            for &i in ring {
-                let n = c.nodes[i] as usize;
-                let up = self.rings.node_upstream[n] as usize;
-                let cp = steady_contact(
-                    &c.road,
-                    &law,
-                    &self.drive,
-                    c.areas[i],
-                    self.rings.node_dtheta[n],
-                    &node_x(m, u, up),
-                    &node_x(m, u, n),
-                    &w,
-                    &t_up,
-                    None,
-                );
-                t_up = cp.traction;
-                self.contact[i] = cp;
-            }
+        for i in 0..self.contact.len() {
+            let cp = self.with_node_state(i, u, |st| {
+                steady_contact(&c.road, &law, &self.drive, st, None)
+            });
+            self.contact[i] = cp;
         }
     }
 
@@ -260,21 +430,9 @@ impl<'m> Rolling<'m> {
                     .contact
                     .as_ref()
                     .expect("contact items exist only with a road");
-                let road = ids[0] as usize;
-                let (up, n) = (ids[1] as usize, ids[2] as usize);
-                let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
-                steady_contact(
-                    &c.road,
-                    &c.law(),
-                    &self.drive,
-                    c.areas[i],
-                    self.rings.node_dtheta[n],
-                    &node_x(m, u, up),
-                    &node_x(m, u, n),
-                    &w,
-                    &self.contact[i].traction_up,
-                    Some((job.r, job.k)),
-                );
+                self.with_node_state(i, u, |st| {
+                    steady_contact(&c.road, &c.law(), &self.drive, st, Some((job.r, job.k)))
+                });
                 Ok(())
             }
         }
@@ -312,6 +470,7 @@ impl<'m> Rolling<'m> {
                 }
                 let steps = ElementSteps {
                     law,
+                    k_pa: self.bulk_modulus_pa.unwrap_or(law.k),
                     steps: &self.steps.as_ref().expect("swept before assembly").1,
                     points,
                 };
@@ -402,7 +561,7 @@ impl<'m> Rolling<'m> {
 
 impl SteadyProblem for Rolling<'_> {
     fn n_dofs(&self) -> usize {
-        self.model.n_dofs()
+        self.n_unknowns()
     }
     fn fixed(&self) -> &[usize] {
         &self.fixed
@@ -413,6 +572,11 @@ impl SteadyProblem for Rolling<'_> {
     fn tangent(&mut self, u: &[f64], k: &mut CscMatrix) -> Result<(), String> {
         let mut r = vec![0.0; u.len()];
         self.assemble(u, &mut r, Some(k)).map(|_| ())
+    }
+    fn progress(&mut self, state: &Progress) {
+        if let Some(sink) = self.on_progress.as_mut() {
+            sink(state);
+        }
     }
 }
 

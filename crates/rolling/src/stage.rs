@@ -9,7 +9,7 @@
 use crate::drive::Drive;
 use crate::newton_krylov::{self, NkError, Report};
 use crate::problem::{Rolling, Rubber};
-use crate::steady::{figures, free_rolling, PointFigures, Solver};
+use crate::steady::{figures, free_rolling, roll_up, PointFigures, Solver};
 use roadgrip_fem::material::{NeoHooke, Viscoelastic};
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_state::footprint::Footprint;
@@ -83,6 +83,15 @@ impl Config {
             return bad(
                 "--mu",
                 format!("{}: the friction coefficient must be >= 0", self.mu),
+            );
+        }
+        if self.mu == 0.0 && !self.elastic {
+            return bad(
+                "--mu",
+                "0: on a frictionless road the road takes no longitudinal force, so the \
+                 dashpots' power can come only from the axle and the torque never vanishes \
+                 (no free rolling); give mu > 0, or --elastic for the frictionless check"
+                    .into(),
             );
         }
         if let Some(k) = self
@@ -342,6 +351,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         .road_dof()
         .ok_or_else(|| Error::Model("the tire model has no road".into()))?;
     u[road] = -fp.result.loaded_radius_m - m.contact.as_ref().map_or(0.0, |c| c.road.z0_m());
+    let mut u = problem.initial_state(&u);
     let mut solver = Solver::new(&problem, cfg.options.clone()).map_err(Error::Model)?;
     let quiet = cfg.quiet;
     let say = |msg: String| {
@@ -362,7 +372,37 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             },
         }
     };
-    // free rolling
+    if !quiet {
+        problem.on_progress = Some(Box::new(|p: &newton_krylov::Progress| {
+            eprintln!(
+                "tire-roll:   correction {:>2}: |R| {:.3e} N (target {:.1e}), {} J-products, step {}, {} factorisations",
+                p.iteration, p.residual, p.target, p.krylov, p.step, p.factorisations
+            )
+        }));
+    }
+    // up to speed from the static state, then free rolling
+    let ramp = roll_up(
+        &mut problem,
+        &mut solver,
+        &mut u,
+        cfg.speed_m_s,
+        drive.omega_rad_s.recip() * cfg.speed_m_s,
+        fp.rubber_bulk_modulus_pa,
+        RAMP_TOLERANCE,
+        |what, rep| {
+            say(format!(
+                "rolling up: {what} solved in {} corrections ({} J-products, {} factorisations)",
+                rep.newton, rep.krylov, rep.factorisations
+            ))
+        },
+    );
+    match ramp {
+        Ok(reps) => reports.extend(reps),
+        Err(e) => {
+            let outcome = outcome_of("rolling up to speed", &e);
+            return Err(fail(e, &points, outcome));
+        }
+    }
     let mut secant: Vec<(f64, f64)> = Vec::new();
     let free = free_rolling(
         &mut problem,
@@ -380,13 +420,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let (omega_free, free_fig, free_reps) = match free {
         Ok(v) => v,
         Err(e) => {
-            let outcome = if roadgrip_state::interrupt::interrupted() {
-                RunOutcome::Interrupted {
-                    at: "free rolling".into(),
-                }
-            } else {
-                RunOutcome::Failed { message: e.clone() }
-            };
+            let outcome = outcome_of("free rolling", &e);
             return Err(fail(format!("free rolling: {e}"), &points, outcome));
         }
     };
@@ -455,6 +489,21 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     )?)
 }
 
+/// How a phase of the run that failed with `message` ended: interrupted (at `phase`) or
+/// failed.
+fn outcome_of(phase: &str, message: &str) -> RunOutcome {
+    if roadgrip_state::interrupt::interrupted() {
+        RunOutcome::Interrupted { at: phase.into() }
+    } else {
+        RunOutcome::Failed {
+            message: message.into(),
+        }
+    }
+}
+
+/// The continuation in speed solves its intermediate speeds to this relative residual.
+const RAMP_TOLERANCE: f64 = 1e-3;
+
 fn write_failed(
     path: &Path,
     prov: &ProvenanceBuilder,
@@ -496,4 +545,41 @@ fn write_failed(
         definitions: format!("the run did not finish: {what}"),
     };
     write_document(path, &Document::new(state, prov.finish(outcome)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn refused(change: impl FnOnce(&mut Config), field: &str) {
+        let mut cfg = Config::new("fp.ron".into(), "mat.ron".into(), 19.4, 1.0);
+        change(&mut cfg);
+        match cfg.validate() {
+            Err(Error::Input(m)) => assert!(m.starts_with(field), "{m}"),
+            other => panic!("{field}: expected a refusal, got {other:?}"),
+        }
+    }
+
+    #[test]
+    fn test_impossible_operating_points_are_refused_before_any_work() {
+        assert!(Config::new("fp.ron".into(), "mat.ron".into(), 19.4, 1.0)
+            .validate()
+            .is_ok());
+        refused(|c| c.speed_m_s = 0.0, "--speed");
+        refused(|c| c.speed_m_s = -3.0, "--speed");
+        refused(|c| c.mu = -0.1, "--mu");
+        refused(|c| c.mu = 0.0, "--mu");
+        refused(|c| c.slip_ratios = vec![0.0, 1.2], "--slip-ratios");
+        refused(|c| c.slip_ratios = vec![-1.0], "--slip-ratios");
+        refused(|c| c.slip_angles_deg = vec![60.0], "--slip-angles");
+        refused(|c| c.stick_stiffness_pa_m = 0.0, "--stick-stiffness");
+        refused(
+            |c| c.temperature = RubberTemperature::Uniform(-300.0),
+            "--temperature",
+        );
+        // the frictionless road is allowed for the elastic check
+        let mut cfg = Config::new("fp.ron".into(), "mat.ron".into(), 19.4, 0.0);
+        cfg.elastic = true;
+        assert!(cfg.validate().is_ok());
+    }
 }

@@ -8,27 +8,35 @@
 //! rolling resistance is F_RR = -Fx = P_viscous / V (plus the small frictional part).
 
 use crate::newton_krylov::{self, Report, SteadyProblem};
+use crate::preconditioner::Preconditioner;
 use crate::problem::{node_x, Rolling, Rubber};
-use roadgrip_fem::sparse::{CscMatrix, DirectSolver, Factorisation, FillOrdering};
 use roadgrip_state::rolling::{EnergyBalance, Wrench};
 
-/// The solver of a rolling model: its factorisation and tangent on the model's pattern.
+/// The solver of a rolling model: the preconditioner's factorisation on the model's pattern,
+/// kept from one operating point to the next.
 pub struct Solver {
-    pub linear: DirectSolver,
-    pub k: CscMatrix,
+    pub preconditioner: Preconditioner,
+    /// Whether `preconditioner` holds a factorisation.
+    factored: bool,
     pub options: newton_krylov::Options,
-    /// Time of the symbolic analysis, s.
+    /// Time of the symbolic analysis (ordering included), s.
     pub analyse_s: f64,
 }
 
 impl Solver {
     pub fn new(problem: &Rolling<'_>, options: newton_krylov::Options) -> Result<Self, String> {
         let t = std::time::Instant::now();
-        let linear = DirectSolver::new(&problem.pattern, Factorisation::Lu, FillOrdering::Amd)
-            .map_err(|e| e.to_string())?;
+        let coords = problem.node_coordinates();
+        let preconditioner = Preconditioner::new(
+            &problem.pattern,
+            &coords,
+            options.preconditioner,
+            problem.traction_chain(),
+        )
+        .map_err(|e| e.to_string())?;
         Ok(Solver {
-            linear,
-            k: CscMatrix::zeros(problem.pattern.clone()),
+            preconditioner,
+            factored: false,
             options,
             analyse_s: t.elapsed().as_secs_f64(),
         })
@@ -40,7 +48,18 @@ impl Solver {
         problem: &mut Rolling<'_>,
         u: &mut [f64],
     ) -> Result<Report, newton_krylov::NkError> {
-        newton_krylov::solve(problem, u, &mut self.linear, &mut self.k, &self.options)
+        let rep = newton_krylov::solve(
+            problem,
+            u,
+            &mut self.preconditioner,
+            self.factored,
+            &self.options,
+        );
+        self.factored = match &rep {
+            Ok(r) => self.factored || r.factorisations > 0,
+            Err(_) => false,
+        };
+        rep
     }
 }
 
@@ -153,3 +172,177 @@ pub fn free_rolling(
 /// Free rolling is found when the secant step changes omega by less than this fraction
 /// (a slip ratio of 1e-5).
 pub const FREE_ROLLING_TOLERANCE: f64 = 1e-5;
+
+/// Roll the tire up to `speed_m_s` from its static state (computed with the elastic rubber
+/// of bulk modulus `static_bulk_pa`) by continuation, each step solved to `tolerance` and
+/// spinning at V / `radius_m` (near free rolling):
+/// 1. at a creeping speed (RAMP_START of the target: the rubber relaxed, the static
+///    footprint's long-term modulus) the bulk modulus goes from the footprint's to the
+///    material's, geometrically in BULK_STEPS steps (the material's may be several times
+///    stiffer: its Poisson ratio refers to the glassy modulus);
+/// 2. the speed rises by RAMP_FACTOR per step to the target: the rubber stiffens towards its
+///    rolling-frequency modulus and the centrifugal load grows, a change too large for one
+///    Newton-Krylov solve;
+/// 3. the interface friction rises from 0 to the drive's mu in FRICTION_STEPS steps. Steps 1
+///    and 2 roll on a frictionless road: solved from the static state with friction at once,
+///    Newton can end on a spurious steady state that slides over much of the patch (on the toy
+///    tire a braking force of 0.2 Fz at the spin where the state reached through friction
+///    continuation is free rolling, with twice the dashpot power).
+///
+/// A step that fails is halved (from the last solved parameter), at most MAX_RAMP_HALVINGS
+/// times in a row. `on_step(what, report)` is told each solved step.
+#[allow(clippy::too_many_arguments)]
+pub fn roll_up(
+    problem: &mut Rolling<'_>,
+    solver: &mut Solver,
+    u: &mut [f64],
+    speed_m_s: f64,
+    radius_m: f64,
+    static_bulk_pa: f64,
+    tolerance: f64,
+    mut on_step: impl FnMut(&str, &Report),
+) -> Result<Vec<Report>, String> {
+    let final_options = solver.options.clone();
+    solver.options.tolerance = tolerance;
+    let mut reports = Vec::new();
+    let mu = problem.drive.mu;
+    problem.drive.mu = 0.0;
+    let creep = speed_m_s * RAMP_START;
+    problem.drive.speed_m_s = creep;
+    problem.drive.omega_rad_s = creep / radius_m;
+    let law_k = match &problem.rubber {
+        Rubber::Viscoelastic { law, .. } => Some(law.k),
+        Rubber::Elastic(_) => None,
+    };
+    let result = if let Some(k_law) = law_k.filter(|k| (k / static_bulk_pa - 1.0).abs() > 1e-6) {
+        let ratio = k_law / static_bulk_pa;
+        let r = continuation(
+            problem,
+            solver,
+            u,
+            1.0 / BULK_STEPS as f64,
+            |p, s| p.bulk_modulus_pa = Some(static_bulk_pa * ratio.powf(s)),
+            |p, rep| {
+                on_step(
+                    &format!(
+                        "bulk modulus {:.2} MPa",
+                        p.bulk_modulus_pa.unwrap_or(k_law) * 1e-6
+                    ),
+                    rep,
+                )
+            },
+            &mut reports,
+        );
+        problem.bulk_modulus_pa = None;
+        r
+    } else {
+        // creeping from the static state
+        solver
+            .solve(problem, u)
+            .map(|rep| {
+                on_step("creeping", &rep);
+                reports.push(rep);
+            })
+            .map_err(|e| e.to_string())
+    };
+    let decades = -RAMP_START.log10();
+    let steps = (decades / RAMP_FACTOR.log10()).ceil();
+    let result = result
+        .map_err(|e| {
+            format!(
+                "at {:.2e} m/s, the bulk modulus from the footprint's to the material's: {e}",
+                creep
+            )
+        })
+        .and_then(|_| {
+            continuation(
+                problem,
+                solver,
+                u,
+                1.0 / steps,
+                |p, s| {
+                    let v = speed_m_s * 10f64.powf(decades * (s - 1.0));
+                    p.drive.speed_m_s = v;
+                    p.drive.omega_rad_s = v / radius_m;
+                },
+                |p, rep| on_step(&format!("{:.3} km/h", p.drive.speed_m_s * 3.6), rep),
+                &mut reports,
+            )
+            .map_err(|e| format!("rolling up to speed: {e}"))
+        });
+    let result = result.and_then(|_| {
+        if mu == 0.0 {
+            return Ok(());
+        }
+        continuation(
+            problem,
+            solver,
+            u,
+            1.0 / FRICTION_STEPS as f64,
+            |p, s| p.drive.mu = mu * s,
+            |p, rep| on_step(&format!("friction mu = {:.3}", p.drive.mu), rep),
+            &mut reports,
+        )
+        .map_err(|e| format!("engaging friction: {e}"))
+    });
+    problem.drive.mu = mu;
+    solver.options = final_options;
+    result.map(|_| reports)
+}
+
+/// Continuation of `problem` in a parameter s from 0 (the state `u` solves) to 1 in steps of
+/// `ds`: `set(problem, s)` configures it, each step is solved from the last, a failed step is
+/// halved. `on_step` is told each solved step; its reports go to `reports`.
+fn continuation(
+    problem: &mut Rolling<'_>,
+    solver: &mut Solver,
+    u: &mut [f64],
+    ds: f64,
+    mut set: impl FnMut(&mut Rolling<'_>, f64),
+    mut on_step: impl FnMut(&Rolling<'_>, &Report),
+    reports: &mut Vec<Report>,
+) -> Result<(), String> {
+    let mut solved = u.to_vec();
+    let (mut from, mut to) = (0.0, ds.min(1.0));
+    let mut halvings = 0;
+    loop {
+        set(problem, to);
+        match solver.solve(problem, u) {
+            Ok(rep) => {
+                on_step(problem, &rep);
+                reports.push(rep);
+                solved.copy_from_slice(u);
+                halvings = 0;
+                if to >= 1.0 {
+                    return Ok(());
+                }
+                from = to;
+                to = (to + ds).min(1.0);
+            }
+            Err(e @ newton_krylov::NkError::Interrupted(_)) => return Err(e.to_string()),
+            Err(_) if halvings < MAX_RAMP_HALVINGS => {
+                u.copy_from_slice(&solved);
+                halvings += 1;
+                to = 0.5 * (from + to);
+            }
+            Err(e) => {
+                set(problem, from);
+                return Err(format!(
+                    "the step from s = {from:.3} to {to:.3} failed: {e}"
+                ));
+            }
+        }
+    }
+}
+
+/// The continuation starts at this fraction of the target speed (a creeping roll: the
+/// rubber relaxed, contact times of hours) ...
+pub const RAMP_START: f64 = 1e-6;
+/// ... and multiplies the speed by about this factor per step (less after a failed step).
+pub const RAMP_FACTOR: f64 = 100.0;
+/// Steps of the friction coefficient from 0 to the drive's.
+pub const FRICTION_STEPS: usize = 2;
+/// Steps of the bulk modulus from the footprint's to the material's.
+pub const BULK_STEPS: usize = 3;
+/// A step is halved at most this many times in a row before the continuation gives up.
+pub const MAX_RAMP_HALVINGS: usize = 4;

@@ -87,6 +87,8 @@ impl<'m> PointSteps<'m> {
 /// point differs between the two layers of an element).
 pub struct ElementSteps<'a, 'm> {
     pub law: &'a Viscoelastic,
+    /// The bulk modulus of the volumetric part, Pa (the law's, or one on the way to it).
+    pub k_pa: f64,
     pub steps: &'a PointSteps<'m>,
     /// The element's points (ids in the streams), in Gauss order.
     pub points: &'a [u32],
@@ -94,7 +96,7 @@ pub struct ElementSteps<'a, 'm> {
 
 impl Constitutive for ElementSteps<'_, '_> {
     fn bulk_modulus(&self) -> f64 {
-        self.law.k
+        self.k_pa
     }
     fn history_len(&self) -> usize {
         self.law.history_len()

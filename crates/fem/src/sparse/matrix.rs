@@ -71,6 +71,20 @@ impl CscMatrix {
         }
     }
 
+    /// Replace A by its symmetric part (A + A^T) / 2; `transpose` is the pattern's
+    /// [`SparsityPattern::transpose_positions`].
+    pub fn symmetrize(&mut self, transpose: &[usize]) {
+        debug_assert_eq!(transpose.len(), self.values.len());
+        for k in 0..self.values.len() {
+            let t = transpose[k];
+            if t > k {
+                let mean = 0.5 * (self.values[k] + self.values[t]);
+                self.values[k] = mean;
+                self.values[t] = mean;
+            }
+        }
+    }
+
     /// The diagonal entries.
     pub fn diagonal(&self) -> Vec<f64> {
         (0..self.n())

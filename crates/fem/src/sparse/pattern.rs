@@ -65,6 +65,23 @@ impl SparsityPattern {
         self.row_idx.len()
     }
 
+    /// For every stored entry k = (i, j), the index of its mirror (j, i): the pattern is
+    /// structurally symmetric, so every entry has one.
+    pub fn transpose_positions(&self) -> Vec<usize> {
+        let mut t = vec![0; self.nnz()];
+        for col in 0..self.n {
+            for (k, &row) in self.row_idx[self.col_ptr[col]..self.col_ptr[col + 1]]
+                .iter()
+                .enumerate()
+            {
+                t[self.col_ptr[col] + k] = self
+                    .position(col, row)
+                    .expect("a structurally symmetric pattern");
+            }
+        }
+        t
+    }
+
     /// Index into the value array of entry (row, col), if it is in the pattern.
     pub fn position(&self, row: usize, col: usize) -> Option<usize> {
         let (a, b) = (self.col_ptr[col], self.col_ptr[col + 1]);
@@ -137,5 +154,29 @@ mod tests {
         assert_eq!(p.col_ptr[3] - p.col_ptr[2], 6);
         let pos = ElementPositions::new(&p, 2, els.iter().map(|e| &e[..]));
         assert_eq!(pos.of(1).len(), 16);
+    }
+
+    #[test]
+    fn symmetric_part_of_a_matrix() {
+        use crate::sparse::CscMatrix;
+        let els: [[u32; 2]; 2] = [[0, 1], [1, 2]];
+        let p = std::sync::Arc::new(SparsityPattern::from_elements(
+            3,
+            1,
+            els.iter().map(|e| &e[..]),
+        ));
+        let mut a = CscMatrix::zeros(p.clone());
+        // a_ij = 10 i + j on the pattern
+        for col in 0..p.n {
+            for k in p.col_ptr[col]..p.col_ptr[col + 1] {
+                a.values[k] = (10 * p.row_idx[k] + col) as f64;
+            }
+        }
+        a.symmetrize(&p.transpose_positions());
+        let at = |i: usize, j: usize| a.values[p.position(i, j).unwrap()];
+        assert_eq!(at(0, 1), 5.5);
+        assert_eq!(at(1, 0), 5.5);
+        assert_eq!(at(2, 1), 16.5);
+        assert_eq!(at(1, 1), 11.0);
     }
 }
