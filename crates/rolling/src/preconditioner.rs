@@ -134,9 +134,9 @@ impl Preconditioner {
     /// Eliminate the chain unknowns of `k` into `schur` (S = A - B D_0^-1 C, the chain's
     /// rows and columns replaced by D_0) and factor it.
     ///
-    /// The block's coupling with its upstream node's displacement is moved in S to the
-    /// displacement of the node where its ring enters the contact (`anchor`: from, to): in
-    /// stick the traction is k_T times the node's displacement since it entered the contact
+    /// Where a block sticks, its coupling with its upstream node's displacement is moved in S
+    /// to the displacement of the node where its ring enters the contact (`anchor`: from, to):
+    /// in stick the traction is k_T times the node's displacement since it entered the contact
     /// (the upstream terms telescope along the ring), so the exact Schur complement ties the
     /// node to the entry, not to its upstream neighbour. With the neighbour S would hold a
     /// rigid shift of a sticking patch by nothing and GMRES would have to find the slip
@@ -156,6 +156,15 @@ impl Preconditioner {
                 .copied()
                 .filter(|&i| !self.in_chain[i])
                 .collect();
+            // the move to the entry holds where the block sticks: there its equation reads
+            // the upstream traction with the full stick stiffness (d g / d s_up = -D_0 in the
+            // tangent plane); where it slides the upstream coupling is weaker and stays put
+            let sticks = block.upstream.is_some_and(|up| {
+                let trace_up: f64 = (0..2).map(|e| self.k.values[at(b + e, up + e)]).sum();
+                let trace_own: f64 = (0..2).map(|e| d[4 * e]).sum();
+                trace_up <= -0.99 * trace_own
+            });
+            let anchor = block.anchor.filter(|_| sticks);
             for &i in &rows {
                 // (B D_0^-1)_i
                 let bi: [f64; 3] = std::array::from_fn(|e| self.k.values[at(i, b + e)]);
@@ -166,7 +175,7 @@ impl Preconditioner {
                 }
                 for &j in &rows {
                     let cj: f64 = (0..3).map(|e| bd[e] * self.k.values[at(b + e, j)]).sum();
-                    let target = match block.anchor {
+                    let target = match anchor {
                         Some((from, to)) if j >= from && j < from + 3 => to + (j - from),
                         _ => j,
                     };

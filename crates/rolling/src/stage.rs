@@ -404,19 +404,14 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         }
     }
     let mut secant: Vec<(f64, f64)> = Vec::new();
-    let free = free_rolling(
-        &mut problem,
-        &mut solver,
-        &mut u,
-        drive.omega_rad_s,
-        |w, f, rep| {
-            secant.push((w, f.wrench.fx_n));
-            say(format!(
+    let omega0 = problem.drive.omega_rad_s; // V / R_e estimated at speed by the roll-up
+    let free = free_rolling(&mut problem, &mut solver, &mut u, omega0, |w, f, rep| {
+        secant.push((w, f.wrench.fx_n));
+        say(format!(
             "omega {w:.4} rad/s: axle torque {:.3} N m, Fx {:.2} N, {} corrections ({} J-products)",
             f.axle_torque_nm, f.wrench.fx_n, rep.newton, rep.krylov
         ));
-        },
-    );
+    });
     let (omega_free, free_fig, free_reps) = match free {
         Ok(v) => v,
         Err(e) => {

@@ -270,6 +270,11 @@ pub fn roll_up(
             )
             .map_err(|e| format!("rolling up to speed: {e}"))
         });
+    // engage friction near free rolling: spin at V / R_e with R_e estimated from the tire
+    // rolling at speed (its free radius grown by the centrifugal load), not the static one
+    if result.is_ok() {
+        problem.drive.omega_rad_s = speed_m_s / rolling_radius_estimate(problem, u);
+    }
     let result = result.and_then(|_| {
         if mu == 0.0 {
             return Ok(());
@@ -288,6 +293,29 @@ pub fn roll_up(
     problem.drive.mu = mu;
     solver.options = final_options;
     result.map(|_| reports)
+}
+
+/// R_e ~ R_l + 2/3 (R_u - R_l) of the state `u` (m): R_l the axle-to-road height, R_u the
+/// largest radius of the tread rings (the free tread, away from the patch); the rule of thumb
+/// R_e = R_u - delta/3 of radial tires.
+pub fn rolling_radius_estimate(problem: &Rolling<'_>, u: &[f64]) -> f64 {
+    let m = problem.model;
+    let Some(c) = &m.contact else {
+        return f64::NAN;
+    };
+    let loaded = -(c.road.z0_m() + problem.road_dof().map_or(0.0, |d| u[d]));
+    let mut free = loaded;
+    for k in 0..problem.rings.n_node_rings() {
+        let ring = problem.rings.node_ring(k);
+        if !ring.iter().any(|&n| c.nodes.contains(&n)) {
+            continue;
+        }
+        for &n in ring {
+            let x = node_x(m, u, n as usize);
+            free = free.max(x[0].hypot(x[2]));
+        }
+    }
+    loaded + 2.0 / 3.0 * (free - loaded)
 }
 
 /// Continuation of `problem` in a parameter s from 0 (the state `u` solves) to 1 in steps of
