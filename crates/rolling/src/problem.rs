@@ -250,30 +250,18 @@ impl<'m> Rolling<'m> {
     /// The traction unknowns as a chain for the preconditioner: (first dof, first dof of the
     /// upstream node's), each ring in flow order.
     pub fn traction_chain(&self) -> crate::preconditioner::Chain {
-        let mut done = vec![false; self.contact.len()];
-        let mut chain = Vec::with_capacity(self.contact.len());
-        for i in self
-            .contact_rings
-            .iter()
-            .flatten()
-            .copied()
-            .chain(0..self.contact.len())
-        {
-            if !std::mem::replace(&mut done[i], true) {
-                let n = self.model.contact.as_ref().map(|c| c.nodes[i] as usize);
-                chain.push(crate::preconditioner::ChainBlock {
-                    dof: self.traction_dof(i),
-                    upstream: self.contact_up[i].map(|j| self.traction_dof(j)),
-                    anchor: n.map(|n| {
-                        (
-                            3 * self.rings.node_upstream[n] as usize,
-                            3 * self.contact_entry[i] as usize,
-                        )
-                    }),
-                });
-            }
-        }
-        chain
+        let nodes = self.model.contact.as_ref().map(|c| &c.nodes);
+        self.flow_order()
+            .into_iter()
+            .map(|i| crate::preconditioner::ChainBlock {
+                dof: self.traction_dof(i),
+                upstream: self.contact_up[i].map(|j| self.traction_dof(j)),
+                anchor: nodes.map(|c| {
+                    let up = self.rings.node_upstream[c[i] as usize];
+                    (3 * up as usize, 3 * self.contact_entry[i] as usize)
+                }),
+            })
+            .collect()
     }
 
     /// The first unknown of contact node `i`'s traction.
@@ -293,46 +281,33 @@ impl<'m> Rolling<'m> {
     /// Set the traction unknowns of `u` to what the recursion gives along each ring from its
     /// displacements (downstream, node by node).
     pub fn reset_tractions(&self, u: &mut [f64]) {
-        let m = self.model;
-        let (Some(c), Some(road)) = (&m.contact, m.road_node()) else {
+        let Some(c) = &self.model.contact else {
             return;
         };
-        let w = [u[3 * road], u[3 * road + 1], u[3 * road + 2]];
         let law = c.law();
         let kt = self.drive.stick_stiffness_pa_m;
-        let mut done = vec![false; self.contact.len()];
-        let order = self
-            .contact_rings
-            .iter()
-            .flatten()
-            .copied()
-            .chain(0..self.contact.len());
-        for i in order {
-            if done[i] {
-                continue;
-            }
-            done[i] = true;
-            let n = c.nodes[i] as usize;
-            let up = self.rings.node_upstream[n] as usize;
-            let s_up = self.contact_up[i].map(|j| {
-                let d = self.traction_dof(j);
-                [u[d], u[d + 1], u[d + 2]]
-            });
-            let st = NodeState {
-                area: c.areas[i],
-                dphi: self.rings.node_dtheta[n],
-                x_up: &node_x(m, u, up),
-                x: &node_x(m, u, n),
-                w: &w,
-                s: &[0.0; 3],
-                s_up: s_up.as_ref(),
-            };
-            let t = mapped_traction(&c.road, &law, &self.drive, &st);
+        for i in self.flow_order() {
+            // the node's own unknowns are not read by the mapping
+            let t =
+                self.with_node_state(i, u, |st| mapped_traction(&c.road, &law, &self.drive, st));
             let d = self.traction_dof(i);
             for k in 0..3 {
                 u[d + k] = t[k] / kt;
             }
         }
+    }
+
+    /// The contact nodes, each ring's in flow order (every node after its upstream one), then
+    /// those on no contact ring.
+    fn flow_order(&self) -> Vec<usize> {
+        let mut done = vec![false; self.contact.len()];
+        self.contact_rings
+            .iter()
+            .flatten()
+            .copied()
+            .chain(0..self.contact.len())
+            .filter(|&i| !std::mem::replace(&mut done[i], true))
+            .collect()
     }
 
     /// Contact node `i`'s equations' inputs from `u`, passed to `f`.

@@ -330,9 +330,11 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let m = &tm.model;
     let r_free = fp.inflated_radius_m;
     let deflection = fp.result.deflection_m;
+    // R_u - delta/3 of the static footprint: the roll-up's spin until it knows better
+    let radius0 = r_free - deflection / 3.0;
     let drive = Drive {
         speed_m_s: cfg.speed_m_s,
-        omega_rad_s: cfg.speed_m_s / (r_free - deflection / 3.0),
+        omega_rad_s: cfg.speed_m_s / radius0,
         slip_angle_rad: 0.0,
         load_n: fp.result.load_n,
         pressure_pa: fp.inflation_pa,
@@ -359,6 +361,17 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             eprintln!("tire-roll: {msg}");
         }
     };
+    let pre = &solver.preconditioner;
+    say(format!(
+        "{} unknowns; preconditioner: {}{}; analysis {:.1} s",
+        problem.n_unknowns(),
+        pre.kind.name(),
+        pre.factor_entries().map_or(String::new(), |e| format!(
+            ", {:.2} GB of factor",
+            e as f64 * 8e-9
+        )),
+        solver.analyse_s
+    ));
     let state_path = out.join("rolling.ron");
     let mut points: Vec<PointResult> = Vec::new();
     let mut reports: Vec<Report> = Vec::new();
@@ -386,7 +399,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         &mut solver,
         &mut u,
         cfg.speed_m_s,
-        drive.omega_rad_s.recip() * cfg.speed_m_s,
+        radius0,
         fp.rubber_bulk_modulus_pa,
         RAMP_TOLERANCE,
         |what, rep| {

@@ -304,10 +304,14 @@ pub fn rolling_radius_estimate(problem: &Rolling<'_>, u: &[f64]) -> f64 {
         return f64::NAN;
     };
     let loaded = -(c.road.z0_m() + problem.road_dof().map_or(0.0, |d| u[d]));
+    let mut tread = vec![false; m.nodes.len()];
+    for &n in &c.nodes {
+        tread[n as usize] = true;
+    }
     let mut free = loaded;
     for k in 0..problem.rings.n_node_rings() {
         let ring = problem.rings.node_ring(k);
-        if !ring.iter().any(|&n| c.nodes.contains(&n)) {
+        if !ring.iter().any(|&n| tread[n as usize]) {
             continue;
         }
         for &n in ring {
