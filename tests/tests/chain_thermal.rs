@@ -115,6 +115,7 @@ fn test_chain_thermal_step_reads_the_sibling_tire_mesh() {
         ambient_c: 21.0,
         pavement_c: 21.0,
         contained_air_c: Some(36.0),
+        interface_mu: None,
     };
     let s = roadgrip_thermal::cli::chain_step(&run.join("tire-heat"), &op).unwrap();
     assert_eq!(s.get("source"), Some("prescribed"));
@@ -163,6 +164,7 @@ fn test_chain_tiremesh_preset_then_thermal() {
         ambient_c: 20.0,
         pavement_c: 25.0,
         contained_air_c: None,
+        interface_mu: None,
     };
     roadgrip_thermal::cli::chain_step(&run.join("tire-heat"), &op).unwrap();
     let t: Temperature = read_document(&run.join("tire-heat").join("temperature.ron"))

@@ -36,8 +36,8 @@ enum Command {
         /// No progress display (for scripts and CI logs).
         #[arg(long)]
         quiet: bool,
-        /// Leave a stage out of the chain (repeatable), e.g. `--skip tire-static` for a quick
-        /// run; the run record lists it as skipped.
+        /// Leave a stage out of the chain (repeatable), e.g. `--skip tire-static --skip
+        /// tire-roll` for a quick run; the run record lists it as skipped.
         #[arg(long, value_name = "STAGE")]
         skip: Vec<String>,
     },

@@ -22,7 +22,15 @@ fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_fi
     let dir = std::env::temp_dir().join(format!("roadgrip-sigterm-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     let child = Command::new(env!("CARGO_BIN_EXE_roadgrip"))
-        .args(["run", "--quiet", "--skip", "tire-static", "--out"])
+        .args([
+            "run",
+            "--quiet",
+            "--skip",
+            "tire-static",
+            "--skip",
+            "tire-roll",
+            "--out",
+        ])
         .arg(&dir)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())

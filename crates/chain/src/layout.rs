@@ -10,6 +10,8 @@ use std::path::{Path, PathBuf};
 pub const MATERIAL: &str = "material.ron";
 /// The tire mesh state of tire-mesh, in its stage directory.
 pub const TIRE_MESH: &str = "tire_mesh.ron";
+/// The static footprint state of tire-static, in its stage directory.
+pub const FOOTPRINT: &str = "footprint.ron";
 /// The headline results every stage writes, rows `quantity,value,unit`.
 pub const SUMMARY: &str = "summary.csv";
 /// The record of a chained run (`roadgrip run`).

@@ -47,7 +47,11 @@ pub fn load_scenario(path: Option<&Path>) -> Result<(Scenario, InputFile), State
 }
 
 /// Stages that read another stage's output and cannot run without it: (stage, what it needs).
-const NEEDS: &[(&str, &str, &str)] = &[("tire-heat", "tire-mesh", "tire-mesh/tire_mesh.ron")];
+const NEEDS: &[(&str, &str, &str)] = &[
+    ("tire-heat", "tire-mesh", "tire-mesh/tire_mesh.ron"),
+    ("tire-roll", "tire-static", "tire-static/footprint.ron"),
+    ("tire-roll", "prony-fit", "prony-fit/material.ron"),
+];
 
 /// Refuse a `--skip` that leaves a later stage without its input, before any work starts.
 fn check_skips(skip: &[String]) -> Result<(), ChainError> {

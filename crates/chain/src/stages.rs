@@ -3,7 +3,7 @@
 //! runs it. `roadgrip run` and `roadgrip sweep` both go through this table, so a stage is called
 //! one way in both.
 
-use crate::layout::{Upstream, MATERIAL, TIRE_MESH};
+use crate::layout::{Upstream, FOOTPRINT, MATERIAL, TIRE_MESH};
 use crate::mesher::TireMesher;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::scenario::Scenario;
@@ -179,6 +179,35 @@ pub const STAGES: &[Stage] = &[
         run: tire_static,
     },
     Stage {
+        name: "tire-roll",
+        needs: &["prony-fit", "tire-static"],
+        inputs: |s| {
+            let op = &s.operating;
+            Ok(vec![
+                ("speed_m_s", op.speed_m_s.to_string()),
+                ("slip_ratio", op.slip_ratio.to_string()),
+                ("slip_angle_deg", op.slip_angle_deg.to_string()),
+                ("interface_mu", op.interface_mu().to_string()),
+            ])
+        },
+        writes: &[
+            "effective_rolling_radius",
+            "rolling_resistance_coefficient",
+            "longitudinal_slip_stiffness",
+            "cornering_stiffness",
+            "fx_over_fz",
+            "fy_over_fz",
+        ],
+        headline: &[
+            "effective_rolling_radius",
+            "rolling_resistance_coefficient",
+            "fx_over_fz",
+            "fy_over_fz",
+            "wall_time",
+        ],
+        run: tire_roll,
+    },
+    Stage {
         name: "hydroplane",
         needs: &[],
         inputs: |s| Ok(vec![("inflation_pa", s.operating.inflation_pa.to_string())]),
@@ -193,10 +222,7 @@ pub const STAGES: &[Stage] = &[
 ];
 
 /// Stages of the design that are not built yet; a run names them instead of pretending.
-pub const NOT_BUILT: &[&str] = &[
-    "tire-roll (steady rolling runs on its own as `tire-roll steady`; not chained yet)",
-    "dissipate",
-];
+pub const NOT_BUILT: &[&str] = &["dissipate"];
 
 /// The stage called `name`.
 pub fn stage(name: &str) -> Option<&'static Stage> {
@@ -371,6 +397,40 @@ fn tire_static(call: &StageCall) -> StageResult {
         },
     };
     roadgrip_structure::cli::run_with(&args, Some(&TireMesher)).map_err(|e| e.to_string())
+}
+
+/// Stage 3b: steady rolling of the tire-static footprint with prony-fit's rubber at the
+/// scenario's speed and interface friction: free rolling, then the scenario's slip ratio and
+/// slip angle (each point continued from free rolling).
+fn tire_roll(call: &StageCall) -> StageResult {
+    let op = &call.scenario.operating;
+    let footprint = call
+        .upstream
+        .file("tire-static", FOOTPRINT)
+        .ok_or_else(|| {
+            "tire-roll needs the footprint written by the tire-static stage, which has not run"
+                .to_string()
+        })?;
+    let material = call.upstream.file("prony-fit", MATERIAL).ok_or_else(|| {
+        "tire-roll needs the rubber written by the prony-fit stage, which has not run".to_string()
+    })?;
+    if op.slip_ratio >= 1.0 {
+        return Err(format!(
+            "tire-roll: the scenario's slip_ratio {} is a locked wheel, which does not roll; \
+             steady rolling takes slip ratios below 1",
+            op.slip_ratio
+        ));
+    }
+    let mut cfg =
+        roadgrip_rolling::stage::Config::new(footprint, material, op.speed_m_s, op.interface_mu());
+    if op.slip_ratio != 0.0 {
+        cfg.slip_ratios = vec![op.slip_ratio];
+    }
+    if op.slip_angle_deg != 0.0 {
+        cfg.slip_angles_deg = vec![op.slip_angle_deg];
+    }
+    cfg.plots = call.plots;
+    roadgrip_rolling::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
 /// Stage 6: the empirical hydroplaning speeds at the scenario's inflation pressure (the

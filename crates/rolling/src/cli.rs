@@ -71,6 +71,9 @@ pub struct SteadyArgs {
     /// No progress lines on stderr.
     #[arg(long)]
     pub quiet: bool,
+    /// Skip the plots (the state, tables and VTU are still written).
+    #[arg(long)]
+    pub no_plots: bool,
     /// Output directory.
     #[arg(long)]
     pub out: PathBuf,
@@ -157,6 +160,7 @@ impl SteadyArgs {
             PreconditionerArg::Symmetric => Kind::SymmetricPart,
         };
         cfg.quiet = self.quiet;
+        cfg.plots = !self.no_plots;
         Ok(cfg)
     }
 }

@@ -16,6 +16,7 @@
 //! [`stage`] (the `tire-roll steady` stage: config, run, outputs).
 
 pub mod cli;
+pub mod contact_schur;
 pub mod drive;
 pub mod friction;
 pub mod inertia;

@@ -59,6 +59,9 @@ pub struct Options {
     pub refactor_after: usize,
     /// The factorisation that preconditions GMRES.
     pub preconditioner: Kind,
+    /// Corrections made even when the start is within tolerance (a sensitivity study such as
+    /// the free-rolling secant needs the state to follow a small change of the point).
+    pub min_newton: usize,
 }
 
 impl Default for Options {
@@ -67,10 +70,11 @@ impl Default for Options {
             tolerance: 1e-5,
             max_newton: 40,
             forcing: 0.1,
-            restart: 40,
-            max_krylov: 120,
+            restart: 150,
+            max_krylov: 150,
             refactor_after: 25,
             preconditioner: Kind::default(),
+            min_newton: 0,
         }
     }
 }
@@ -183,7 +187,7 @@ pub fn solve<P: SteadyProblem>(
     let reference = scale.max(1e-30);
     let mut rn = free_norm(&r, &is_fixed);
     let target = options.tolerance * reference;
-    if !factored && rn > target {
+    if !factored && (rn > target || options.min_newton > 0) {
         factor(problem, u, pre, &is_fixed, &mut rep)?;
     }
     let mut du = vec![0.0; n];
@@ -200,7 +204,7 @@ pub fn solve<P: SteadyProblem>(
             step: last_step,
             factorisations: rep.factorisations,
         });
-        if rn <= target {
+        if rn <= target && it >= options.min_newton {
             rep.newton = it;
             rep.converged = true;
             return Ok(rep);

@@ -383,7 +383,8 @@ fn vtu(path: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), S
     g.write(path)
 }
 
-/// Write the state, the tables, the summary, the plots and the VTU; returns the summary.
+/// Write the state, the tables, the summary, the plots (when `draw`) and the VTU; returns the
+/// summary.
 #[allow(clippy::too_many_arguments)]
 pub fn write_all(
     out: &Path,
@@ -393,11 +394,14 @@ pub fn write_all(
     slip_stiffness: f64,
     analyse_s: f64,
     start: Instant,
+    draw: bool,
 ) -> Result<Summary, StateError> {
     let st = &doc.payload;
     write_document(&out.join("rolling.ron"), doc)?;
     points_table(&st.points).write(&out.join("operating_points.csv"))?;
-    plots(out, problem, st)?;
+    if draw {
+        plots(out, problem, st)?;
+    }
     vtu(&out.join("tire_roll.vtu"), problem, st)?;
     let free = &st.points[0];
     let last = &st.result;

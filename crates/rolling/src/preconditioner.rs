@@ -4,9 +4,9 @@
 //! Two kinds, chosen in the solver's options:
 //! - [`Kind::SymmetricPart`] (the default): Bunch-Kaufman LBL^T of the symmetric part
 //!   (K + K^T) / 2 on a nested-dissection ordering of the mesh, the analysis the static
-//!   stage uses. The unsymmetric parts of the rolling tangent (the follower pressure, the
-//!   convective inertia, sliding friction) are small beside the rubber's stiffness and are left
-//!   to GMRES, which multiplies with the exact Jacobian. About the cost and memory of one
+//!   stage uses. The unsymmetric parts of the rolling tangent away from the contact (the
+//!   follower pressure, the convective inertia) are small beside the rubber's stiffness and are
+//!   left to GMRES, which multiplies with the exact Jacobian. About the cost and memory of one
 //!   Cholesky factorisation.
 //! - [`Kind::Lu`]: LU with partial pivoting of the whole local tangent (faer's column AMD
 //!   ordering): a better preconditioner per correction, but on the PIARC model its fill is
@@ -16,14 +16,17 @@
 //! the upstream node's) are eliminated by block Gaussian elimination, so that what is factored
 //! is the displacements' Schur complement. With K = [A B; C D] (x the displacements, s the
 //! chain unknowns, D block lower bidiagonal along the rings) and D_0 its block diagonal, the
-//! factored matrix is S = A - B D_0^-1 C, and M^-1 (r_x, r_s) is
+//! factored matrix is S_f = A - B D_0^-1 C (symmetrized for the LBL^T kind). On the contact
+//! nodes, where S_f misses the transport along the rings and the unsymmetric part of sliding
+//! friction, the exact complement A - B D^-1 C is restored as a low-rank correction
+//! ([`crate::contact_schur`]), so that M^-1 (r_x, r_s) is
 //!
-//! y = D_0^-1 r_s,  x = S^-1 (r_x - B y),  s = D^-1 (r_s - C x)
+//! y = D^-1 r_s,  x = S^-1 (r_x - B y),  s = D^-1 (r_s - C x)
 //!
-//! (the last a forward substitution along each ring): exact but for the upstream coupling of
-//! the chain inside S. The transport of the tractions from one node to the next is
-//! unsymmetric by nature; eliminated so, it does not enter the symmetric part.
+//! (D^-1 a forward substitution along each ring), exact for the local tangent but for the
+//! symmetrization of S away from the contact (the follower pressure, the convective inertia).
 
+use crate::contact_schur::{mul3, Correction, Parts};
 use roadgrip_fem::sparse::{
     nested_dissection_dofs, CscMatrix, DirectSolver, Factorisation, FillOrdering, SolverError,
 };
@@ -70,9 +73,6 @@ pub struct ChainBlock {
     pub dof: usize,
     /// First dof of the block upstream of it.
     pub upstream: Option<usize>,
-    /// The Schur complement moves the block's coupling with one displacement node to another
-    /// (first dofs: from, to; see [`Preconditioner::factor`]).
-    pub anchor: Option<(usize, usize)>,
 }
 
 pub type Chain = Vec<ChainBlock>;
@@ -89,8 +89,12 @@ pub struct Preconditioner {
     transpose: Vec<usize>,
     chain: Chain,
     in_chain: Vec<bool>,
+    /// Per dof: the chain block starting there (usize::MAX elsewhere).
+    block_at: Vec<usize>,
     /// Per chain block: D_0^-1 (3 x 3, row-major).
     d_inv: Vec<[f64; 9]>,
+    /// The exact Schur complement on the contact nodes, as a correction of the factored one.
+    correction: Option<Correction>,
 }
 
 impl Preconditioner {
@@ -114,6 +118,10 @@ impl Preconditioner {
             }
         };
         let mut in_chain = vec![false; pattern.n];
+        let mut block_at = vec![usize::MAX; pattern.n];
+        for (i, c) in chain.iter().enumerate() {
+            block_at[c.dof] = i;
+        }
         for c in &chain {
             in_chain[c.dof..c.dof + 3]
                 .iter_mut()
@@ -128,19 +136,14 @@ impl Preconditioner {
             d_inv: vec![[0.0; 9]; chain.len()],
             chain,
             in_chain,
+            block_at,
+            correction: None,
         })
     }
 
     /// Eliminate the chain unknowns of `k` into `schur` (S = A - B D_0^-1 C, the chain's
-    /// rows and columns replaced by D_0) and factor it.
-    ///
-    /// Where a block sticks, its coupling with its upstream node's displacement is moved in S
-    /// to the displacement of the node where its ring enters the contact (`anchor`: from, to):
-    /// in stick the traction is k_T times the node's displacement since it entered the contact
-    /// (the upstream terms telescope along the ring), so the exact Schur complement ties the
-    /// node to the entry, not to its upstream neighbour. With the neighbour S would hold a
-    /// rigid shift of a sticking patch by nothing and GMRES would have to find the slip
-    /// stiffness alone.
+    /// rows and columns replaced by D_0), factor it, and compute the exact complement on the
+    /// contact nodes as its correction ([`Correction`]).
     pub fn factor(&mut self) -> Result<(), SolverError> {
         self.schur.values.copy_from_slice(&self.k.values);
         let p = Arc::clone(&self.k.pattern);
@@ -156,15 +159,6 @@ impl Preconditioner {
                 .copied()
                 .filter(|&i| !self.in_chain[i])
                 .collect();
-            // the move to the entry holds where the block sticks: there its equation reads
-            // the upstream traction with the full stick stiffness (d g / d s_up = -D_0 in the
-            // tangent plane); where it slides the upstream coupling is weaker and stays put
-            let sticks = block.upstream.is_some_and(|up| {
-                let trace_up: f64 = (0..2).map(|e| self.k.values[at(b + e, up + e)]).sum();
-                let trace_own: f64 = (0..2).map(|e| d[4 * e]).sum();
-                trace_up <= -0.99 * trace_own
-            });
-            let anchor = block.anchor.filter(|_| sticks);
             for &i in &rows {
                 // (B D_0^-1)_i
                 let bi: [f64; 3] = std::array::from_fn(|e| self.k.values[at(i, b + e)]);
@@ -175,11 +169,7 @@ impl Preconditioner {
                 }
                 for &j in &rows {
                     let cj: f64 = (0..3).map(|e| bd[e] * self.k.values[at(b + e, j)]).sum();
-                    let target = match anchor {
-                        Some((from, to)) if j >= from && j < from + 3 => to + (j - from),
-                        _ => j,
-                    };
-                    self.schur.values[at(i, target)] -= cj;
+                    self.schur.values[at(i, j)] -= cj;
                 }
             }
             // decouple the block: its rows and columns hold D_0 only
@@ -194,13 +184,31 @@ impl Preconditioner {
                 }
             }
         }
+        self.correction = None;
         match self.kind {
             Kind::SymmetricPart => {
                 self.schur.symmetrize(&self.transpose);
-                self.linear.factor_indefinite(&self.schur)
+                self.linear.factor_indefinite(&self.schur)?
             }
-            Kind::Lu | Kind::Auto => self.linear.factor(&self.schur),
+            Kind::Lu | Kind::Auto => self.linear.factor(&self.schur)?,
         }
+        let blocks: Vec<(usize, Option<usize>)> =
+            self.chain.iter().map(|c| (c.dof, c.upstream)).collect();
+        self.correction = Correction::new(&Parts {
+            k: &self.k,
+            schur: &self.schur,
+            solver: &self.linear,
+            blocks: &blocks,
+            d_inv: &self.d_inv,
+            in_chain: &self.in_chain,
+            block_at: &self.block_at,
+        });
+        Ok(())
+    }
+
+    /// Dofs of the exact contact correction of the last factorisation (0: none).
+    pub fn correction_size(&self) -> usize {
+        self.correction.as_ref().map_or(0, Correction::size)
     }
 
     /// Apply the preconditioner to `v` in place (see the module documentation).
@@ -217,10 +225,19 @@ impl Preconditioner {
             .iter()
             .map(|c| [v[c.dof], v[c.dof + 1], v[c.dof + 2]])
             .collect();
-        // x = S^-1 (r_x - B D_0^-1 r_s)
+        // y = D^-1 r_s (downstream along each ring), x = S^-1 (r_x - B y)
+        let mut ys: Vec<[f64; 3]> = Vec::with_capacity(self.chain.len());
         for (c, block) in self.chain.iter().enumerate() {
             let b = block.dof;
-            let y = mul3(&self.d_inv[c], &r_s[c]);
+            let mut rhs = r_s[c];
+            if let Some(u) = block.upstream {
+                let yu = ys[self.block_at[u]];
+                for (e, r) in rhs.iter_mut().enumerate() {
+                    *r -= (0..3).map(|f| k[at(b + e, u + f)] * yu[f]).sum::<f64>();
+                }
+            }
+            let y = mul3(&self.d_inv[c], &rhs);
+            ys.push(y);
             for q in p.col_ptr[b]..p.col_ptr[b + 1] {
                 let i = p.row_idx[q];
                 if !self.in_chain[i] {
@@ -230,6 +247,9 @@ impl Preconditioner {
             v[b..b + 3].iter_mut().for_each(|x| *x = 0.0);
         }
         self.linear.solve(v);
+        if let Some(c) = &self.correction {
+            c.apply(v);
+        }
         // s = D^-1 (r_s - C x), downstream along each ring
         for (c, block) in self.chain.iter().enumerate() {
             let (b, up) = (block.dof, block.upstream);
@@ -258,10 +278,6 @@ impl Preconditioner {
     pub fn factor_entries(&self) -> Option<usize> {
         self.linear.factor_entries()
     }
-}
-
-fn mul3(m: &[f64; 9], v: &[f64; 3]) -> [f64; 3] {
-    std::array::from_fn(|i| m[3 * i] * v[0] + m[3 * i + 1] * v[1] + m[3 * i + 2] * v[2])
 }
 
 /// Inverse of a 3 x 3 matrix (row-major) by its adjugate.
@@ -318,22 +334,22 @@ mod tests {
     fn chain(upstream: Option<usize>) -> Chain {
         [(6, None), (9, upstream)]
             .into_iter()
-            .map(|(dof, upstream)| ChainBlock {
-                dof,
-                upstream,
-                anchor: None,
-            })
+            .map(|(dof, upstream)| ChainBlock { dof, upstream })
             .collect()
     }
 
     fn solves(k: &CscMatrix, chain: Chain) -> f64 {
+        solves_with(k, chain, Kind::Lu)
+    }
+
+    fn solves_with(k: &CscMatrix, chain: Chain, kind: Kind) -> f64 {
         let coords = [
             [0.0, 0.0, 0.0],
             [1.0, 0.0, 0.0],
             [0.0, 1.0, 0.0],
             [1.0, 1.0, 0.0],
         ];
-        let mut pre = Preconditioner::new(&k.pattern, &coords, Kind::Lu, chain).unwrap();
+        let mut pre = Preconditioner::new(&k.pattern, &coords, kind, chain).unwrap();
         pre.k.values.copy_from_slice(&k.values);
         pre.factor().unwrap();
         let b: Vec<f64> = (0..12).map(|i| (i as f64 * 0.7).sin()).collect();
@@ -374,5 +390,16 @@ mod tests {
         }
         let err = solves(&k, chain(Some(6)));
         assert!(err < 1e-12, "|K M^-1 b - b| = {err}");
+    }
+
+    #[test]
+    fn test_contact_correction_makes_the_elimination_exact() {
+        // block 3 reads block 2 and the displacements read both: S_f misses the chain and,
+        // symmetrized, the unsymmetric part; the correction on J restores both
+        let k = system();
+        for kind in [Kind::Lu, Kind::SymmetricPart] {
+            let err = solves_with(&k, chain(Some(6)), kind);
+            assert!(err < 1e-12, "{kind:?}: |K M^-1 b - b| = {err}");
+        }
     }
 }

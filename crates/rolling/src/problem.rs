@@ -60,9 +60,6 @@ pub struct Rolling<'m> {
     pub contact_rings: Vec<Vec<usize>>,
     /// Per contact node: the contact node upstream of it on its ring (None: the ring's first).
     contact_up: Vec<Option<usize>>,
-    /// Per contact node: the node upstream of its ring's first contact node (where the ring
-    /// enters the contact zone).
-    contact_entry: Vec<u32>,
     /// Nodes of the model (its road node included): the traction unknowns follow them.
     n_model_nodes: usize,
     items: Vec<Item>,
@@ -154,30 +151,18 @@ impl<'m> Rolling<'m> {
             _ => 0,
         };
         let mut contact_up = vec![None; n_contact];
-        let mut contact_entry = vec![0u32; n_contact];
-        if let Some(c) = &model.contact {
-            for (i, &n) in c.nodes.iter().take(n_contact).enumerate() {
-                contact_entry[i] = rings.node_upstream[n as usize];
-            }
-            for list in &contact_rings {
-                let entry = rings.node_upstream[c.nodes[list[0]] as usize];
-                for k in 0..list.len() {
-                    contact_entry[list[k]] = entry;
-                    if k > 0 {
-                        contact_up[list[k]] = Some(list[k - 1]);
-                    }
-                }
+        for list in &contact_rings {
+            for k in 1..list.len() {
+                contact_up[list[k]] = Some(list[k - 1]);
             }
         }
         if let (Some(c), Some(road)) = (&model.contact, model.road_node()) {
             for (i, &n) in c.nodes.iter().enumerate() {
                 let own = (n_model_nodes + i) as u32;
                 let up = rings.node_upstream[n as usize];
-                // the entry node joins the pattern for the preconditioner's Schur complement
                 let mut nodes = vec![road as u32, up, n, own];
                 if let Some(j) = contact_up[i] {
                     nodes.push((n_model_nodes + j) as u32);
-                    nodes.push(contact_entry[i]);
                 }
                 push(Item::Contact(i), &nodes);
             }
@@ -201,7 +186,6 @@ impl<'m> Rolling<'m> {
             streams,
             contact_rings,
             contact_up,
-            contact_entry,
             n_model_nodes,
             items,
             item_ptr,
@@ -250,16 +234,11 @@ impl<'m> Rolling<'m> {
     /// The traction unknowns as a chain for the preconditioner: (first dof, first dof of the
     /// upstream node's), each ring in flow order.
     pub fn traction_chain(&self) -> crate::preconditioner::Chain {
-        let nodes = self.model.contact.as_ref().map(|c| &c.nodes);
         self.flow_order()
             .into_iter()
             .map(|i| crate::preconditioner::ChainBlock {
                 dof: self.traction_dof(i),
                 upstream: self.contact_up[i].map(|j| self.traction_dof(j)),
-                anchor: nodes.map(|c| {
-                    let up = self.rings.node_upstream[c[i] as usize];
-                    (3 * up as usize, 3 * self.contact_entry[i] as usize)
-                }),
             })
             .collect()
     }

@@ -7,9 +7,9 @@
 //! kappa)), then the slip angles at free-rolling spin, each continued from the last solution.
 
 use crate::drive::Drive;
-use crate::newton_krylov::{self, NkError, Report};
+use crate::newton_krylov::{self, Report};
 use crate::problem::{Rolling, Rubber};
-use crate::steady::{figures, free_rolling, roll_up, PointFigures, Solver};
+use crate::steady::{figures, free_rolling, move_point, roll_up, PointFigures, Solver};
 use roadgrip_fem::material::{NeoHooke, Viscoelastic};
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_state::footprint::Footprint;
@@ -50,6 +50,8 @@ pub struct Config {
     pub elastic: bool,
     pub options: newton_krylov::Options,
     pub quiet: bool,
+    /// Draw the plots (a study's cases skip them).
+    pub plots: bool,
 }
 
 impl Config {
@@ -67,6 +69,7 @@ impl Config {
             elastic: false,
             options: newton_krylov::Options::default(),
             quiet: false,
+            plots: true,
         }
     }
 
@@ -445,32 +448,26 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     // the sweeps
     let mut plan: Vec<(f64, f64)> = cfg.slip_ratios.iter().map(|&k| (k, 0.0)).collect();
     plan.extend(cfg.slip_angles_deg.iter().map(|&a| (0.0, a)));
+    let mut at = (omega_free, 0.0);
     for (kappa, alpha_deg) in plan {
-        problem.drive.omega_rad_s = omega_free * (1.0 - kappa);
-        problem.drive.slip_angle_rad = alpha_deg.to_radians();
-        match solver.solve(&mut problem, &mut u) {
-            Ok(rep) => {
-                let f = figures(&mut problem, &u).map_err(Error::Model)?;
-                say(format!(
-                    "kappa {kappa:.4}, alpha {alpha_deg:.2} deg: Fx {:.1} N, Fy {:.1} N, Fz {:.1} N ({} corrections)",
-                    f.wrench.fx_n, f.wrench.fy_n, f.wrench.fz_n, rep.newton
-                ));
-                points.push(point_result(&problem.drive, kappa, t_mean, &f, &rep));
-                reports.push(rep);
-            }
-            Err(e) => {
-                let outcome = match &e {
-                    NkError::Interrupted(_) => RunOutcome::Interrupted {
-                        at: format!("kappa = {kappa}, alpha = {alpha_deg} deg"),
-                    },
-                    other => RunOutcome::Failed {
-                        message: other.to_string(),
-                    },
-                };
-                let what = format!("the point kappa = {kappa}, alpha = {alpha_deg} deg: {e}");
-                return Err(fail(what, &points, outcome));
-            }
+        let next = (omega_free * (1.0 - kappa), alpha_deg.to_radians());
+        let mut reps = Vec::new();
+        let moved = move_point(&mut problem, &mut solver, &mut u, at, next, &mut reps);
+        let corrections: usize = reps.iter().map(|r| r.newton).sum();
+        let last = reps.last().cloned().unwrap_or_default();
+        reports.extend(reps);
+        if let Err(e) = moved {
+            let what = format!("the point kappa = {kappa}, alpha = {alpha_deg} deg: {e}");
+            let outcome = outcome_of(&format!("kappa = {kappa}, alpha = {alpha_deg} deg"), &e);
+            return Err(fail(what, &points, outcome));
         }
+        at = next;
+        let f = figures(&mut problem, &u).map_err(Error::Model)?;
+        say(format!(
+            "kappa {kappa:.4}, alpha {alpha_deg:.2} deg: Fx {:.1} N, Fy {:.1} N, Fz {:.1} N ({corrections} corrections)",
+            f.wrench.fx_n, f.wrench.fy_n, f.wrench.fz_n
+        ));
+        points.push(point_result(&problem.drive, kappa, t_mean, &f, &last));
     }
     let slip_stiffness = crate::output::slip_stiffness(&secant, omega_free);
     let section = crate::section::section_cells(&inp.mesh)
@@ -494,6 +491,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         slip_stiffness,
         solver.analyse_s,
         start,
+        cfg.plots,
     )?)
 }
 

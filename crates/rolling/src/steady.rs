@@ -127,9 +127,26 @@ pub fn figures(problem: &mut Rolling<'_>, u: &[f64]) -> Result<PointFigures, Str
 }
 
 /// The free-rolling spin: the omega at which the axle torque vanishes, by the secant method
-/// from `omega0` (rad/s), each point continued from the last. Returns omega, the figures and
-/// the reports of the solves.
+/// from `omega0` (rad/s), each point continued from the last. Every solve makes at least one
+/// correction, so that the torque follows the small changes of omega near the root (within
+/// the solver's tolerance the state would otherwise stay put and the secant divide by
+/// noise), and no secant step changes omega by more than MAX_SECANT_STEP. Returns omega, the
+/// figures and the reports of the solves.
 pub fn free_rolling(
+    problem: &mut Rolling<'_>,
+    solver: &mut Solver,
+    u: &mut [f64],
+    omega0: f64,
+    on_point: impl FnMut(f64, &PointFigures, &Report),
+) -> Result<(f64, PointFigures, Vec<Report>), String> {
+    let min_newton = solver.options.min_newton;
+    solver.options.min_newton = 1;
+    let found = secant(problem, solver, u, omega0, on_point);
+    solver.options.min_newton = min_newton;
+    found
+}
+
+fn secant(
     problem: &mut Rolling<'_>,
     solver: &mut Solver,
     u: &mut [f64],
@@ -154,8 +171,9 @@ pub fn free_rolling(
         if t1 == t0 {
             break;
         }
-        let w2 = w1 - t1 * (w1 - w0) / (t1 - t0);
-        let done = (w2 - w1).abs() <= FREE_ROLLING_TOLERANCE * w1;
+        let step = (-t1 * (w1 - w0) / (t1 - t0)).clamp(-MAX_SECANT_STEP * w1, MAX_SECANT_STEP * w1);
+        let w2 = w1 + step;
+        let done = step.abs() <= FREE_ROLLING_TOLERANCE * w1;
         (w0, f0) = (w1, f1);
         w1 = w2;
         f1 = eval(problem, solver, u, w1)?;
@@ -172,6 +190,36 @@ pub fn free_rolling(
 /// Free rolling is found when the secant step changes omega by less than this fraction
 /// (a slip ratio of 1e-5).
 pub const FREE_ROLLING_TOLERANCE: f64 = 1e-5;
+
+/// The largest change of omega in one secant step, as a fraction (a slip ratio of 1 %: the
+/// torque saturates with the friction beyond a few per cent, where a secant through two
+/// points near the root overshoots).
+pub const MAX_SECANT_STEP: f64 = 0.01;
+
+/// Move the operating point from the solved one to another, the spin and slip angle going
+/// linearly from (omega_from, alpha_from) to (omega_to, alpha_to) rad/s, rad, halving a step
+/// that fails (see [`roll_up`]).
+pub fn move_point(
+    problem: &mut Rolling<'_>,
+    solver: &mut Solver,
+    u: &mut [f64],
+    from: (f64, f64),
+    to: (f64, f64),
+    reports: &mut Vec<Report>,
+) -> Result<(), String> {
+    continuation(
+        problem,
+        solver,
+        u,
+        1.0,
+        |p, s| {
+            p.drive.omega_rad_s = from.0 + s * (to.0 - from.0);
+            p.drive.slip_angle_rad = from.1 + s * (to.1 - from.1);
+        },
+        |_, _| {},
+        reports,
+    )
+}
 
 /// Roll the tire up to `speed_m_s` from its static state (computed with the elastic rubber
 /// of bulk modulus `static_bulk_pa`) by continuation, each step solved to `tolerance` and

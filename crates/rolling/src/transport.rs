@@ -202,3 +202,100 @@ pub fn transport<'a>(
             }
         });
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::streamline::tests::hex_ring;
+    use crate::streamline::{section_angle, Streamlines};
+    use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+    use std::f64::consts::PI;
+
+    fn sbr() -> Material {
+        let s = |v: f64| Sourced {
+            value: v,
+            source: "test".into(),
+        };
+        Material {
+            name: "SBR".into(),
+            g_inf_pa: 1.17e6,
+            terms: vec![
+                PronyTerm {
+                    g_pa: 4.742623e6,
+                    tau_s: 1.74e-6,
+                },
+                PronyTerm {
+                    g_pa: 2.814458e6,
+                    tau_s: 0.005098,
+                },
+            ],
+            wlf: Wlf {
+                c1: 8.86,
+                c2_k: 101.6,
+                t_ref_c: 30.0,
+            },
+            poisson: s(0.45),
+            density_kg_m3: s(1200.0),
+            conductivity_w_mk: s(0.25),
+            specific_heat_j_kgk: s(1800.0),
+            fit: FitReport::default(),
+        }
+    }
+
+    /// Dashpot power of the ring of `k` segments (section r 0.30-0.32 m, y +-0.01 m) spinning
+    /// at `omega` with the steady field u_y = gamma0 cos(n theta) (r - 0.31 m): every material
+    /// point is sheared harmonically at n omega.
+    fn ring_power(k: usize, n: f64, omega: f64, gamma0: f64) -> f64 {
+        let (nodes, cells) = hex_ring(k);
+        let rings = Streamlines::new(&nodes, cells.iter().map(|c| &c[..])).unwrap();
+        let streams = PointStreams::new(&nodes, |e| &cells[e][..], &rings);
+        let mat = Viscoelastic::from_material(&sbr(), 30.0).unwrap();
+        let steps = PointSteps::new(&mat, &streams, omega, |_| 1.0);
+        let u: Vec<f64> = nodes
+            .iter()
+            .flat_map(|x| {
+                let r = x[0].hypot(x[2]);
+                [0.0, gamma0 * (n * section_angle(x)).cos() * (r - 0.31), 0.0]
+            })
+            .collect();
+        let mut out = Transported {
+            prev: vec![],
+            power_w: vec![],
+        };
+        transport(
+            &mat,
+            &steps,
+            &streams,
+            &nodes,
+            |e| &cells[e][..],
+            &u,
+            &mut out,
+        );
+        out.power_w.iter().sum()
+    }
+
+    #[test]
+    fn test_transport_dissipates_the_harmonic_shear_power_of_the_material() {
+        // gamma_ry = gamma0 cos(n theta) and gamma_theta_y = -gamma0 n (r - r0) / r sin(n theta):
+        // harmonic at Omega = n omega, so the dashpots take 1/2 Omega G''(Omega) gamma_a^2 per
+        // unit volume (the small-strain limit of the finite-strain law)
+        let (n, omega, gamma0) = (2.0, 98.0, 1e-3);
+        let big_omega = n * omega;
+        let (_, g2) = sbr().complex(big_omega);
+        let steps = 2000;
+        let volume_weighted: f64 = (0..steps)
+            .map(|i| {
+                let r = 0.30 + 0.02 * (i as f64 + 0.5) / steps as f64;
+                let a2 = 1.0 + (n * (r - 0.31) / r).powi(2);
+                2.0 * PI * r * 0.02 * a2 * 0.02 / steps as f64
+            })
+            .sum();
+        let expected = 0.5 * big_omega * g2 * gamma0 * gamma0 * volume_weighted;
+        for k in [48, 96, 192] {
+            let got = ring_power(k, n, omega, gamma0);
+            eprintln!("k {k}: {got} W against {expected} W ({:+.4})", got / expected - 1.0);
+        }
+        let got = ring_power(192, n, omega, gamma0);
+        assert!((got / expected - 1.0).abs() < 0.01, "{got} W against {expected} W");
+    }
+}

@@ -8,6 +8,10 @@ use serde::{Deserialize, Serialize};
 /// 14-16 C above ambient at steady state).
 pub const CONTAINED_AIR_RISE_K: f64 = 15.0;
 
+/// Interface friction coefficient when none is given: dry tread rubber on a smooth, clean
+/// surface (about 1; the reference case of the rolling stage's contract).
+pub const DEFAULT_INTERFACE_MU: f64 = 1.0;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Operating {
@@ -27,6 +31,10 @@ pub struct Operating {
     /// Contained air; `None` means ambient + 15 C.
     #[serde(default)]
     pub contained_air_c: Option<f64>,
+    /// Coulomb friction coefficient of the tread on the smooth road (the interface part of
+    /// the friction, thesis eq. 4.21); `None` means [`DEFAULT_INTERFACE_MU`].
+    #[serde(default)]
+    pub interface_mu: Option<f64>,
 }
 
 impl StateKind for Operating {
@@ -42,6 +50,11 @@ impl Operating {
     pub fn contained_air(&self) -> f64 {
         self.contained_air_c
             .unwrap_or(self.ambient_c + CONTAINED_AIR_RISE_K)
+    }
+
+    /// The interface friction coefficient, -.
+    pub fn interface_mu(&self) -> f64 {
+        self.interface_mu.unwrap_or(DEFAULT_INTERFACE_MU)
     }
 
     /// Refuse a physically impossible condition before any work starts. The accepted ranges
@@ -73,6 +86,15 @@ impl Operating {
         }
         if !(self.slip_angle_deg.is_finite() && self.slip_angle_deg.abs() < 90.0) {
             return bad("slip_angle_deg", "must lie in (-90, 90) degrees".into());
+        }
+        if !(self.interface_mu().is_finite() && self.interface_mu() >= 0.0) {
+            return bad(
+                "interface_mu",
+                format!(
+                    "is {}; expected a friction coefficient >= 0",
+                    self.interface_mu()
+                ),
+            );
         }
         let (_, t_max) = LIMITS.temperature_c;
         for (field, t) in [
@@ -144,6 +166,7 @@ mod tests {
             ambient_c: 20.0,
             pavement_c: 25.0,
             contained_air_c: None,
+            interface_mu: None,
         }
     }
 

@@ -241,12 +241,21 @@ impl DirectSolver {
     /// # Panics
     /// If `factor` has not succeeded yet.
     pub fn solve(&self, b: &mut [f64]) {
-        assert_eq!(b.len(), self.n);
-        let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
+        self.solve_columns(b, 1);
+    }
+
+    /// Solve A X = B in place for `columns` right-hand sides stored one after the other in `b`
+    /// (column-major, n x columns; blocked, so faster than one solve per column).
+    ///
+    /// # Panics
+    /// If `factor` has not succeeded yet.
+    pub fn solve_columns(&self, b: &mut [f64], columns: usize) {
+        assert_eq!(b.len(), self.n * columns);
+        let rhs = MatMut::from_column_major_slice_mut(b, self.n, columns);
         match (&self.symbolic, &self.numeric) {
             (Symbolic::Cholesky(s), Numeric::Cholesky(values)) => {
                 let par = faer::get_global_parallelism();
-                let mut mem = MemBuffer::new(s.solve_in_place_scratch::<f64>(1, par));
+                let mut mem = MemBuffer::new(s.solve_in_place_scratch::<f64>(columns, par));
                 LltRef::new(s, values).solve_in_place_with_conj(
                     Conj::No,
                     rhs,
@@ -264,7 +273,7 @@ impl DirectSolver {
                 },
             ) => {
                 let par = faer::get_global_parallelism();
-                let mut mem = MemBuffer::new(s.solve_in_place_scratch::<f64>(1, par));
+                let mut mem = MemBuffer::new(s.solve_in_place_scratch::<f64>(columns, par));
                 let perm = PermRef::new_checked(forward, inverse, self.n);
                 IntranodeLbltRef::new(s, values, subdiag, perm).solve_in_place_with_conj(
                     Conj::No,
