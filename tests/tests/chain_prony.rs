@@ -29,15 +29,10 @@ fn test_chain_prony_material_is_read_back_by_a_later_stage() {
     assert!(m.relaxation_at(1.0, 60.0) < m.relaxation_at(1.0, 20.0));
     // The loss modulus at 10 Hz and 30 C against Table 2.1 directly (within 3 %).
     let w = 2.0 * std::f64::consts::PI * 10.0;
-    let table: f64 = [
-        (4742623.0, 1.74e-06),
-        (2814458.0, 0.005098),
-        (1365902.0, 17.55506),
-        (105709.0, 279605.4),
-    ]
-    .iter()
-    .map(|&(g, tau): &(f64, f64)| g * w * tau / (1.0 + (w * tau).powi(2)))
-    .sum();
+    let table: f64 = roadgrip_state::material::TABLE_2_1
+        .iter()
+        .map(|&(g, tau): &(f64, f64)| g * w * tau / (1.0 + (w * tau).powi(2)))
+        .sum();
     let (_, loss) = m.complex_at(w, 30.0);
     assert!((loss / table - 1.0).abs() < 0.03, "G'' {loss} vs {table}");
     // The card beside it says the same WLF.

@@ -9,19 +9,9 @@ use roadgrip_state::material::Wlf;
 use std::fmt::Write;
 
 /// Thesis Table 2.1 (g_k in Pa, tau_k in s) and g_inf.
-pub const TABLE_2_1: [(f64, f64); 4] = [
-    (4742623.0, 1.74e-06),
-    (2814458.0, 0.005098),
-    (1365902.0, 17.55506),
-    (105709.0, 279605.4),
-];
-pub const TABLE_2_1_G_INF: f64 = 1.17e6;
+pub use roadgrip_state::material::{TABLE_2_1, TABLE_2_1_G_INF_PA as TABLE_2_1_G_INF};
 /// The WLF shift stated for the synthetic set.
-pub const SYNTH_WLF: Wlf = Wlf {
-    c1: 8.86,
-    c2_k: 101.6,
-    t_ref_c: 30.0,
-};
+pub const SYNTH_WLF: Wlf = roadgrip_state::material::TABLE_2_1_WLF;
 
 /// What to generate.
 #[derive(Debug, Clone, clap::Args)]

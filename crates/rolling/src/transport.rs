@@ -208,38 +208,11 @@ mod tests {
     use super::*;
     use crate::streamline::tests::hex_ring;
     use crate::streamline::{section_angle, Streamlines};
-    use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+    use roadgrip_state::material::Material;
     use std::f64::consts::PI;
 
     fn sbr() -> Material {
-        let s = |v: f64| Sourced {
-            value: v,
-            source: "test".into(),
-        };
-        Material {
-            name: "SBR".into(),
-            g_inf_pa: 1.17e6,
-            terms: vec![
-                PronyTerm {
-                    g_pa: 4.742623e6,
-                    tau_s: 1.74e-6,
-                },
-                PronyTerm {
-                    g_pa: 2.814458e6,
-                    tau_s: 0.005098,
-                },
-            ],
-            wlf: Wlf {
-                c1: 8.86,
-                c2_k: 101.6,
-                t_ref_c: 30.0,
-            },
-            poisson: s(0.45),
-            density_kg_m3: s(1200.0),
-            conductivity_w_mk: s(0.25),
-            specific_heat_j_kgk: s(1800.0),
-            fit: FitReport::default(),
-        }
+        Material::table_2_1(2)
     }
 
     /// Dashpot power of the ring of `k` segments (section r 0.30-0.32 m, y +-0.01 m) spinning
@@ -293,9 +266,15 @@ mod tests {
         let expected = 0.5 * big_omega * g2 * gamma0 * gamma0 * volume_weighted;
         for k in [48, 96, 192] {
             let got = ring_power(k, n, omega, gamma0);
-            eprintln!("k {k}: {got} W against {expected} W ({:+.4})", got / expected - 1.0);
+            eprintln!(
+                "k {k}: {got} W against {expected} W ({:+.4})",
+                got / expected - 1.0
+            );
         }
         let got = ring_power(192, n, omega, gamma0);
-        assert!((got / expected - 1.0).abs() < 0.01, "{got} W against {expected} W");
+        assert!(
+            (got / expected - 1.0).abs() < 0.01,
+            "{got} W against {expected} W"
+        );
     }
 }

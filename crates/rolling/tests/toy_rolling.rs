@@ -17,7 +17,7 @@ use roadgrip_rolling::drive::Drive;
 use roadgrip_rolling::newton_krylov::Options;
 use roadgrip_rolling::problem::{Rolling, Rubber};
 use roadgrip_rolling::steady::{figures, free_rolling, roll_up, PointFigures, Solver};
-use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+use roadgrip_state::material::Material;
 
 const LOAD_N: f64 = 300.0;
 const PRESSURE_PA: f64 = 2.0e5;
@@ -141,34 +141,7 @@ fn test_elastic_rolling_on_a_frictionless_road_needs_no_torque_and_dissipates_no
 
 /// Thesis Table 2.1's SBR (two Prony terms, WLF at 30 C).
 fn table_2_1() -> Material {
-    let s = |v: f64| Sourced {
-        value: v,
-        source: "thesis Table 2.1".into(),
-    };
-    Material {
-        name: "SBR".into(),
-        g_inf_pa: 1.17e6,
-        terms: vec![
-            PronyTerm {
-                g_pa: 4742623.0,
-                tau_s: 1.74e-6,
-            },
-            PronyTerm {
-                g_pa: 2814458.0,
-                tau_s: 0.005098,
-            },
-        ],
-        wlf: Wlf {
-            c1: 8.86,
-            c2_k: 101.6,
-            t_ref_c: 30.0,
-        },
-        poisson: s(0.45),
-        density_kg_m3: s(1200.0),
-        conductivity_w_mk: s(0.25),
-        specific_heat_j_kgk: s(1800.0),
-        fit: FitReport::default(),
-    }
+    Material::table_2_1(2)
 }
 
 /// The viscoelastic toy rolled up from its static state (frictionless, then friction

@@ -110,7 +110,48 @@ impl StateKind for Material {
     }
 }
 
+/// Thesis Table 2.1: the Prony series of the PIARC 165R15 tread (SBR 1712) at T_ref = 30 C, as
+/// (g_k Pa, tau_k s), with its long-term modulus and WLF shift.
+pub const TABLE_2_1: [(f64, f64); 4] = [
+    (4742623.0, 1.74e-06),
+    (2814458.0, 0.005098),
+    (1365902.0, 17.55506),
+    (105709.0, 279605.4),
+];
+/// g_inf of thesis Table 2.1, Pa.
+pub const TABLE_2_1_G_INF_PA: f64 = 1.17e6;
+/// The WLF shift of thesis Table 2.1 (T_ref = 30 C).
+pub const TABLE_2_1_WLF: Wlf = Wlf {
+    c1: 8.86,
+    c2_k: 101.6,
+    t_ref_c: 30.0,
+};
+
 impl Material {
+    /// The thesis Table 2.1 rubber with its first `terms` (1-4) Prony terms, Poisson 0.45 and
+    /// density 1200 kg/m^3 (thesis Table 3.1), conductivity 0.25 W/(m K) and specific heat
+    /// 1800 J/(kg K) (tread rubber, data/thermal/materials.ron): a known card for checks.
+    pub fn table_2_1(terms: usize) -> Material {
+        let s = |v: f64, source: &str| Sourced {
+            value: v,
+            source: source.into(),
+        };
+        Material {
+            name: "SBR (thesis Table 2.1)".into(),
+            g_inf_pa: TABLE_2_1_G_INF_PA,
+            terms: TABLE_2_1[..terms.clamp(1, 4)]
+                .iter()
+                .map(|&(g_pa, tau_s)| PronyTerm { g_pa, tau_s })
+                .collect(),
+            wlf: TABLE_2_1_WLF,
+            poisson: s(0.45, "thesis Table 3.1"),
+            density_kg_m3: s(1200.0, "thesis Table 3.1"),
+            conductivity_w_mk: s(0.25, "tread rubber, data/thermal/materials.ron"),
+            specific_heat_j_kgk: s(1800.0, "tread rubber, data/thermal/materials.ron"),
+            fit: FitReport::default(),
+        }
+    }
+
     /// Instantaneous shear modulus G_0 = g_inf + sum g_k, Pa.
     pub fn g0(&self) -> f64 {
         self.g_inf_pa + self.terms.iter().map(|t| t.g_pa).sum::<f64>()
@@ -201,34 +242,7 @@ mod tests {
     use super::*;
 
     pub(crate) fn table_2_1() -> Material {
-        let s = |v: f64| Sourced {
-            value: v,
-            source: "test".into(),
-        };
-        Material {
-            name: "SBR".into(),
-            g_inf_pa: 1.17e6,
-            terms: vec![
-                PronyTerm {
-                    g_pa: 4742623.0,
-                    tau_s: 1.74e-6,
-                },
-                PronyTerm {
-                    g_pa: 2814458.0,
-                    tau_s: 0.005098,
-                },
-            ],
-            wlf: Wlf {
-                c1: 8.86,
-                c2_k: 101.6,
-                t_ref_c: 30.0,
-            },
-            poisson: s(0.45),
-            density_kg_m3: s(1200.0),
-            conductivity_w_mk: s(0.25),
-            specific_heat_j_kgk: s(1800.0),
-            fit: FitReport::default(),
-        }
+        Material::table_2_1(2)
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! G_0 = g_inf + sum g_k, thesis Table 2.1); impossible specifications and wrong usage give
 //! clear errors before any file is written.
 
-use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::{write_document, Document, RunOutcome};
 use roadgrip_tiremesh::cli::{run, Args};
@@ -29,40 +29,11 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
-fn sourced(v: f64) -> Sourced {
-    Sourced {
-        value: v,
-        source: "thesis Table 3.1".into(),
-    }
-}
-
 #[test]
 fn test_material_state_sets_neo_hookean_c10_from_g0_of_table_2_1() {
     let dir = scratch("material");
     // Thesis Table 2.1: g_inf 1.17 MPa and four Prony terms; G_0 = 10.198692 MPa.
-    let terms = [
-        (4742623.0, 1.74e-06),
-        (2814458.0, 0.005098),
-        (1365902.0, 17.55506),
-        (105709.0, 279605.4),
-    ]
-    .map(|(g_pa, tau_s)| PronyTerm { g_pa, tau_s })
-    .to_vec();
-    let m = Material {
-        name: "piarc-sbr".into(),
-        g_inf_pa: 1.17e6,
-        terms,
-        wlf: Wlf {
-            c1: 8.86,
-            c2_k: 101.6,
-            t_ref_c: 30.0,
-        },
-        poisson: sourced(0.45),
-        density_kg_m3: sourced(1200.0),
-        conductivity_w_mk: sourced(0.25),
-        specific_heat_j_kgk: sourced(1800.0),
-        fit: FitReport::default(),
-    };
+    let m = Material::table_2_1(4);
     let mp = dir.join("material.ron");
     write_document(
         &mp,
