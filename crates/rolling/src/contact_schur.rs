@@ -61,34 +61,33 @@ impl Correction {
         // the active blocks (some C entry nonzero) and the dofs J their B and C reach
         let mut index = vec![usize::MAX; n];
         let mut dofs = Vec::new();
-        let mut active = vec![false; parts.blocks.len()];
+        // (chain block, its displacement rows), in flow order
+        let mut active: Vec<(usize, Vec<usize>)> = Vec::new();
         for (c, &(b, _)) in parts.blocks.iter().enumerate() {
             let rows = displacement_rows(k, b, parts.in_chain);
             let coupled = rows.iter().any(|&j| (0..3).any(|e| value(b + e, j) != 0.0));
             if !coupled {
                 continue;
             }
-            active[c] = true;
-            for i in rows {
+            for &i in &rows {
                 if index[i] == usize::MAX {
                     index[i] = dofs.len();
                     dofs.push(i);
                 }
             }
+            active.push((c, rows));
         }
         let m = dofs.len();
         if m == 0 {
             return None;
         }
-        // (B D^-1 C)_JJ, one column j of J at a time: z = D^-1 C e_j along the rings
+        // (B D^-1 C)_JJ, one column j of J at a time: z = D^-1 C e_j along the rings (zero on
+        // the blocks out of contact, whose equations read neither displacements nor upstream)
         let mut bdc = Mat::<f64>::zeros(m, m);
         let mut z = vec![[0.0; 3]; parts.blocks.len()];
         for (col, &j) in dofs.iter().enumerate() {
-            for (c, &(b, up)) in parts.blocks.iter().enumerate() {
-                z[c] = [0.0; 3];
-                if !active[c] {
-                    continue;
-                }
+            for (c, rows) in &active {
+                let (c, (b, up)) = (*c, parts.blocks[*c]);
                 let mut rhs: [f64; 3] = std::array::from_fn(|e| value(b + e, j));
                 if let Some(u) = up {
                     let zu = z[parts.block_at[u]];
@@ -96,11 +95,11 @@ impl Correction {
                         *r -= (0..3).map(|f| value(b + e, u + f) * zu[f]).sum::<f64>();
                     }
                 }
-                if rhs.iter().all(|v| *v == 0.0) {
+                z[c] = mul3(&parts.d_inv[c], &rhs);
+                if z[c].iter().all(|v| *v == 0.0) {
                     continue;
                 }
-                z[c] = mul3(&parts.d_inv[c], &rhs);
-                for i in displacement_rows(k, b, parts.in_chain) {
+                for &i in rows {
                     let bz: f64 = (0..3).map(|e| value(i, b + e) * z[c][e]).sum();
                     bdc[(index[i], col)] += bz;
                 }
