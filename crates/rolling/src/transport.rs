@@ -16,6 +16,7 @@
 
 use crate::points::{flow_rotation, point_deformation, PointStreams};
 use rayon::prelude::*;
+use roadgrip_fem::material::sym::{congruence, ddot, right_gram, Sym};
 use roadgrip_fem::material::{
     rotate_history, Constitutive, PointStress, Viscoelastic, ViscoelasticStep,
 };
@@ -31,6 +32,8 @@ pub struct PointSteps<'m> {
     pub a_t: Vec<f64>,
     /// Per streamline: 1 - A_k, A_k = exp(-T_rev / (a_T tau_k)), for each Prony term.
     pub ring_loss: Vec<Vec<f64>>,
+    /// The spin the steps are for, rad/s.
+    pub omega: f64,
 }
 
 impl<'m> PointSteps<'m> {
@@ -79,6 +82,7 @@ impl<'m> PointSteps<'m> {
             of_point,
             a_t: a_of,
             ring_loss,
+            omega,
         }
     }
 }
@@ -111,12 +115,37 @@ impl Constitutive for ElementSteps<'_, '_> {
     }
 }
 
+/// The work per unit reference volume (J/m^3) of the viscous stress on the step from the
+/// upstream point (deformation `f_up`, history `h_up` in this point's frame) to this one (`f`,
+/// history `h`): 1/2 (H_up + H) : (E - R E_up R^T), R the flow rotation over `dphi`.
+fn viscous_power(h_up: &[f64], h: &[f64], f_up: &M3, f: &M3, dphi: f64) -> f64 {
+    let c_up = congruence(&flow_rotation(dphi), &right_gram(f_up));
+    let c = right_gram(f);
+    let de: Sym = std::array::from_fn(|i| 0.5 * (c[i] - c_up[i]));
+    let mut mean: Sym = [0.0; 6];
+    for (a, b) in h[6..].chunks_exact(6).zip(h_up[6..].chunks_exact(6)) {
+        for i in 0..6 {
+            mean[i] += 0.5 * (a[i] + b[i]);
+        }
+    }
+    ddot(&mean, &de)
+}
+
 /// The periodic upstream history of every point, and each point's dashpot power.
 pub struct Transported {
     /// History values per point (`history_len` each, point-major): the upstream point's history
     /// in this point's frame.
     pub prev: Vec<f64>,
-    /// Dashpot dissipation at each point, D w0 (W).
+    /// Dashpot power at each point (W). Around a streamline every material point runs through
+    /// a closed strain cycle and the elastic parts return their work, so what the rubber
+    /// dissipates per unit time on a streamline is the work rate of the viscous stress
+    /// H = sum_k h_k, summed by the trapezoidal rule over the steps from each upstream point,
+    /// sum_j 1/2 (H_j + H_j-1) : (E_j - E_j-1) / dt_j w0_j (E = (C - I) / 2 in point j's
+    /// frame), at any strain. That total is shared among the streamline's points in proportion
+    /// to the local rate sum_k |h_k|^2 / (2 g_k tau_k) w0 (`Viscoelastic::dissipation_rate`,
+    /// non-negative), which is the total's small-strain limit: on the ring of
+    /// `tests::test_transport_dissipates_the_harmonic_shear_power_of_the_material` with a
+    /// radial prestretch of 5 % the rate sums to 9 % less than the work, at 20 % 30 % less.
     pub power_w: Vec<f64>,
 }
 
@@ -177,6 +206,7 @@ pub fn transport<'a>(
             steps.steps[steps.of_point[last] as usize].update(0, &fs[m - 1].0, &cur, &mut next);
             cur[..6].copy_from_slice(&next[..6]);
             cur[6..].iter_mut().for_each(|v| *v = 0.0);
+            let mut work = 0.0;
             for pass in 0..2 {
                 for j in 0..m {
                     let p = start + j;
@@ -186,9 +216,25 @@ pub fn transport<'a>(
                     }
                     steps.steps[steps.of_point[p] as usize].update(0, &fs[j].0, &cur, &mut next);
                     if pass == 1 {
+                        let up = if j == 0 { m - 1 } else { j - 1 };
+                        let dt = streams.dphi[p] / steps.omega;
+                        work += viscous_power(&cur, &next, &fs[up].0, &fs[j].0, streams.dphi[p])
+                            / dt
+                            * fs[j].1;
                         power[j] = mat.dissipation_rate(steps.a_t[p], &next) * fs[j].1;
                     }
                     std::mem::swap(&mut cur, &mut next);
+                }
+                if pass == 1 {
+                    // the streamline's dissipation is its viscous work, shared among its points
+                    // as the small-strain rate shares it (see `Transported::power_w`)
+                    let rates: f64 = power.iter().sum();
+                    let scale = if rates > 0.0 {
+                        work.max(0.0) / rates
+                    } else {
+                        0.0
+                    };
+                    power.iter_mut().for_each(|w| *w *= scale);
                 }
                 if pass == 0 {
                     // the periodic history at the last point: B_k / (1 - A_k)
