@@ -6,7 +6,7 @@
 //! - the viscoelastic tire at free rolling: the dashpots take power, the road holds the tire
 //!   back and the axle needs no torque. Its R_e and the power balance are not asserted: the
 //!   coarse toy has more than one steady state (its cords buckle in compression) and the
-//!   balance is 18 % off on it (docs/validation.md, "Rolling").
+//!   balance is 6.6 % off on it (docs/validation.md, "Rolling").
 
 use roadgrip_fem::material::{NeoHooke, Viscoelastic};
 use roadgrip_mechanics::load_path::{RoadControl as Road, Solver as StaticSolver, Target};
