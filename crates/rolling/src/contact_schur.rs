@@ -19,6 +19,7 @@
 //! (Z_J its rows on J). Z costs m solves with S_f per factorisation (blocked) and n m numbers
 //! of memory; an application costs one n x m product.
 
+use crate::preconditioner::ChainBlock;
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::Mat;
 use roadgrip_fem::sparse::{CscMatrix, DirectSolver};
@@ -37,12 +38,12 @@ pub struct Correction {
 
 /// What the correction needs of the preconditioner: the local tangent `k` (its displacement
 /// block A, its chain blocks B, C, D), the factored matrix `schur` and its solver, and the
-/// chain (blocks in flow order: dof, upstream dof, D_0^-1).
+/// chain (blocks in flow order) with each block's D_0^-1.
 pub struct Parts<'a> {
     pub k: &'a CscMatrix,
     pub schur: &'a CscMatrix,
     pub solver: &'a DirectSolver,
-    pub blocks: &'a [(usize, Option<usize>)],
+    pub chain: &'a [ChainBlock],
     pub d_inv: &'a [[f64; 9]],
     pub in_chain: &'a [bool],
     /// Per dof: the chain block starting there.
@@ -63,7 +64,8 @@ impl Correction {
         let mut dofs = Vec::new();
         // (chain block, its displacement rows), in flow order
         let mut active: Vec<(usize, Vec<usize>)> = Vec::new();
-        for (c, &(b, _)) in parts.blocks.iter().enumerate() {
+        for (c, block) in parts.chain.iter().enumerate() {
+            let b = block.dof;
             let rows = displacement_rows(k, b, parts.in_chain);
             let coupled = rows.iter().any(|&j| (0..3).any(|e| value(b + e, j) != 0.0));
             if !coupled {
@@ -84,10 +86,10 @@ impl Correction {
         // (B D^-1 C)_JJ, one column j of J at a time: z = D^-1 C e_j along the rings (zero on
         // the blocks out of contact, whose equations read neither displacements nor upstream)
         let mut bdc = Mat::<f64>::zeros(m, m);
-        let mut z = vec![[0.0; 3]; parts.blocks.len()];
+        let mut z = vec![[0.0; 3]; parts.chain.len()];
         for (col, &j) in dofs.iter().enumerate() {
             for (c, rows) in &active {
-                let (c, (b, up)) = (*c, parts.blocks[*c]);
+                let (c, b, up) = (*c, parts.chain[*c].dof, parts.chain[*c].upstream);
                 let mut rhs: [f64; 3] = std::array::from_fn(|e| value(b + e, j));
                 if let Some(u) = up {
                     let zu = z[parts.block_at[u]];
@@ -128,11 +130,6 @@ impl Correction {
             z: zm,
             capacitance: cap.partial_piv_lu(),
         })
-    }
-
-    /// Dofs the correction spans.
-    pub fn size(&self) -> usize {
-        self.dofs.len()
     }
 
     /// y := y - Z (I + E Z_J)^-1 E y_J, for y = S_f^-1 r (see the module documentation).

@@ -192,23 +192,16 @@ impl Preconditioner {
             }
             Kind::Lu | Kind::Auto => self.linear.factor(&self.schur)?,
         }
-        let blocks: Vec<(usize, Option<usize>)> =
-            self.chain.iter().map(|c| (c.dof, c.upstream)).collect();
         self.correction = Correction::new(&Parts {
             k: &self.k,
             schur: &self.schur,
             solver: &self.linear,
-            blocks: &blocks,
+            chain: &self.chain,
             d_inv: &self.d_inv,
             in_chain: &self.in_chain,
             block_at: &self.block_at,
         });
         Ok(())
-    }
-
-    /// Dofs of the exact contact correction of the last factorisation (0: none).
-    pub fn correction_size(&self) -> usize {
-        self.correction.as_ref().map_or(0, Correction::size)
     }
 
     /// Apply the preconditioner to `v` in place (see the module documentation).

@@ -118,7 +118,9 @@ pub struct Rolling {
     pub free_rolling_omega_rad_s: Option<f64>,
     /// Effective rolling radius V / omega_free, m.
     pub effective_rolling_radius_m: Option<f64>,
-    /// Dashpot energy lost per revolution by each 3D element of the mesh, J.
+    /// Dashpot energy lost per revolution by each 3D element of the mesh, J (the viscous work
+    /// around each streamline, shared among its elements by the local dashpot rate: exact per
+    /// ring of elements).
     pub element_energy_per_revolution_j: Vec<f64>,
     /// Per ring of elements (cross-section cell), the loss and the strain cycle.
     pub rings: Vec<RingLoss>,
