@@ -102,6 +102,11 @@ pub fn state(
         .expect("a run has at least the free-rolling point");
     let t_rev = std::f64::consts::TAU / problem.drive.omega_rad_s;
     let mut element_energy = vec![0.0; m.solids.len()];
+    debug_assert!(
+        matches!(problem.rubber, crate::problem::Rubber::Elastic(_))
+            || problem.transported.power_w.len() == problem.streams.n_points(),
+        "the state is written after the figures of the last point, which form the dashpot power"
+    );
     if !problem.transported.power_w.is_empty() {
         for (p, w) in problem.transported.power_w.iter().enumerate() {
             element_energy[problem.streams.element[p] as usize] += w * t_rev;
@@ -429,24 +434,26 @@ pub fn write_all(
     if let Some(c) = cornering_stiffness(&st.points) {
         s.num("cornering_stiffness", c, "N/deg");
     }
-    let (newton, krylov, factors, factor_s): (usize, usize, usize, f64) =
-        reports.iter().fold((0, 0, 0, 0.0), |a, r| {
-            (
-                a.0 + r.newton,
-                a.1 + r.krylov,
-                a.2 + r.factorisations,
-                a.3 + r.factor_s,
-            )
-        });
+    let total = |f: fn(&Report) -> f64| reports.iter().map(f).sum::<f64>();
+    let newton = total(|r| r.newton as f64);
+    let krylov = total(|r| r.krylov as f64);
+    let factors = total(|r| r.factorisations as f64);
     s.num("fx_over_fz", last.wrench.fx_n / last.wrench.fz_n, "-")
         .num("fy_over_fz", last.wrench.fy_n / last.wrench.fz_n, "-")
         .num("fz", last.wrench.fz_n, "N")
         .num("dissipation", last.energy.viscous_w, "W")
         .num("operating_points", st.points.len() as f64, "-")
-        .num("newton_iterations", newton as f64, "-")
-        .num("jacobian_products", krylov as f64, "-")
-        .num("factorisations", factors as f64, "-")
-        .num("factorisation_time", factor_s, "s")
+        .num("newton_iterations", newton, "-")
+        .num("jacobian_products", krylov, "-")
+        .num("factorisations", factors, "-")
+        .num("factorisation_time", total(|r| r.factor_s), "s")
+        .num(
+            "residual_evaluations",
+            total(|r| r.residual_evaluations as f64),
+            "-",
+        )
+        .num("residual_time", total(|r| r.residual_s), "s")
+        .num("krylov_time", total(|r| r.solve_s), "s")
         .num("analysis_time", analyse_s, "s")
         .num("wall_time", start.elapsed().as_secs_f64(), "s");
     s.write(&out.join("summary.csv"))?;

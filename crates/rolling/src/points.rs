@@ -135,6 +135,22 @@ pub fn flow_rotation(dphi: f64) -> M3 {
     [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]]
 }
 
+/// Carry a history (whole Voigt blocks [11, 22, 33, 12, 23, 13]) into the frame `dphi`
+/// downstream: X -> R X R^T for every block, R = [`flow_rotation`]`(dphi)`, written out for the
+/// rotation about y (the 22 component stays, (11, 33, 13) and (12, 23) mix).
+pub fn rotate_about_axle(hist: &mut [f64], dphi: f64) {
+    let (s, c) = dphi.sin_cos();
+    let (cc, ss, cs) = (c * c, s * s, c * s);
+    for x in hist.chunks_exact_mut(6) {
+        let (x11, x33, x12, x23, x13) = (x[0], x[2], x[3], x[4], x[5]);
+        x[0] = cc * x11 + 2.0 * cs * x13 + ss * x33;
+        x[2] = ss * x11 - 2.0 * cs * x13 + cc * x33;
+        x[5] = cs * (x33 - x11) + (cc - ss) * x13;
+        x[3] = c * x12 + s * x23;
+        x[4] = c * x23 - s * x12;
+    }
+}
+
 /// Deformation gradient F = I + sum_a u_a x grad_X N_a (as the continuum kernel forms it) and
 /// the weight w0 = w det(dX/dxi) (m^3) at Gauss point `q` of an element with reference nodes
 /// `x0` and displacements `u`. `None` for a degenerate reference element.
@@ -207,6 +223,21 @@ mod tests {
             for q in 0..8 {
                 let p = ps.element_points[ps.element_ptr[e] + q] as usize;
                 assert_eq!((ps.element[p] as usize, ps.gauss[p] as usize), (e, q));
+            }
+        }
+    }
+
+    #[test]
+    fn test_rotation_about_the_axle_is_the_congruence_with_the_flow_rotation() {
+        use roadgrip_fem::material::rotate_history;
+        let h: Vec<f64> = (0..18).map(|i| (i as f64 * 0.37).sin() * 1e5).collect();
+        for dphi in [0.0, 0.013, -0.4, 2.9] {
+            let mut fast = h.clone();
+            rotate_about_axle(&mut fast, dphi);
+            let mut slow = h.clone();
+            rotate_history(&mut slow, &flow_rotation(dphi));
+            for (a, b) in fast.iter().zip(&slow) {
+                assert!((a - b).abs() <= 1e-10 * 1e5, "{a} vs {b} at dphi {dphi}");
             }
         }
     }

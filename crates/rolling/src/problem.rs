@@ -257,6 +257,12 @@ impl<'m> Rolling<'m> {
         u
     }
 
+    /// The residual at `u` with the dashpot power of every point (`transported.power_w`),
+    /// which the Newton-Krylov residuals skip: what the figures of a solved point read.
+    pub fn residual_with_power(&mut self, u: &[f64], r: &mut [f64]) -> Result<f64, String> {
+        self.assemble(u, r, None, true)
+    }
+
     /// Set the traction unknowns of `u` to what the recursion gives along each ring from its
     /// displacements (downstream, node by node).
     pub fn reset_tractions(&self, u: &mut [f64]) {
@@ -317,8 +323,9 @@ impl<'m> Rolling<'m> {
         })
     }
 
-    /// Sweep the transported quantities (viscoelastic history, contact state) for `u`.
-    fn sweep(&mut self, u: &[f64]) {
+    /// Sweep the transported quantities (viscoelastic history, contact state) for `u`; the
+    /// dashpot power too `with_power`.
+    fn sweep(&mut self, u: &[f64], with_power: bool) {
         let m = self.model;
         if let Rubber::Viscoelastic { law, a_t } = &self.rubber {
             let omega = self.drive.omega_rad_s;
@@ -334,6 +341,7 @@ impl<'m> Rolling<'m> {
                 &m.nodes,
                 |e| m.solids[e].nodes(),
                 u,
+                with_power,
                 &mut self.transported,
             );
         }
@@ -491,8 +499,9 @@ impl<'m> Rolling<'m> {
         u: &[f64],
         r: &mut [f64],
         k: Option<&mut CscMatrix>,
+        with_power: bool,
     ) -> Result<f64, String> {
-        self.sweep(u);
+        self.sweep(u, with_power);
         let this = &*self;
         let items = Items {
             ptr: &this.item_ptr,
@@ -521,11 +530,11 @@ impl SteadyProblem for Rolling<'_> {
         &self.fixed
     }
     fn residual(&mut self, u: &[f64], r: &mut [f64]) -> Result<f64, String> {
-        self.assemble(u, r, None)
+        self.assemble(u, r, None, false)
     }
     fn tangent(&mut self, u: &[f64], k: &mut CscMatrix) -> Result<(), String> {
         let mut r = vec![0.0; u.len()];
-        self.assemble(u, &mut r, Some(k)).map(|_| ())
+        self.assemble(u, &mut r, Some(k), false).map(|_| ())
     }
     fn progress(&mut self, state: &Progress) {
         if let Some(sink) = self.on_progress.as_mut() {

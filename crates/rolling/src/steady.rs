@@ -7,7 +7,7 @@
 //! the rubber's dashpots and the interface friction dissipate it. At free rolling (T = 0) the
 //! rolling resistance is F_RR = -Fx = P_viscous / V (plus the small frictional part).
 
-use crate::newton_krylov::{self, Report, SteadyProblem};
+use crate::newton_krylov::{self, Report};
 use crate::preconditioner::Preconditioner;
 use crate::problem::{node_x, Rolling, Rubber};
 use roadgrip_state::rolling::{EnergyBalance, Wrench};
@@ -77,7 +77,7 @@ pub struct PointFigures {
 /// Evaluate the figures of `problem` at its solution `u`.
 pub fn figures(problem: &mut Rolling<'_>, u: &[f64]) -> Result<PointFigures, String> {
     let mut r = vec![0.0; u.len()];
-    problem.residual(u, &mut r)?;
+    problem.residual_with_power(u, &mut r)?;
     let m = problem.model;
     // the rim's reactions: R on the held dofs is the force the rim applies to the tire
     let mut torque = 0.0;

@@ -14,12 +14,10 @@
 //! the history of its upstream point carried into its frame: the `prev` block the continuum
 //! kernel updates from.
 
-use crate::points::{flow_rotation, point_deformation, PointStreams};
+use crate::points::{flow_rotation, point_deformation, rotate_about_axle, PointStreams};
 use rayon::prelude::*;
 use roadgrip_fem::material::sym::{congruence, ddot, right_gram, Sym};
-use roadgrip_fem::material::{
-    rotate_history, Constitutive, PointStress, Viscoelastic, ViscoelasticStep,
-};
+use roadgrip_fem::material::{Constitutive, PointStress, Viscoelastic, ViscoelasticStep};
 use roadgrip_fem::solid::tensor::M3;
 
 /// The per-point step coefficients of one operating point: a table of distinct steps and the
@@ -150,7 +148,10 @@ pub struct Transported {
 }
 
 /// Sweep every streamline twice (see the module) for the displacements `u` (3 per node):
-/// `element_nodes(e)` gives an element's node ids, `nodes` the reference coordinates.
+/// `element_nodes(e)` gives an element's node ids, `nodes` the reference coordinates. The
+/// dashpot power (`out.power_w`) is formed only `with_power` (the figures of a solved point);
+/// a residual needs only the histories, and `out.power_w` is left empty then.
+#[allow(clippy::too_many_arguments)]
 pub fn transport<'a>(
     mat: &Viscoelastic,
     steps: &PointSteps<'_>,
@@ -158,12 +159,16 @@ pub fn transport<'a>(
     nodes: &[[f64; 3]],
     element_nodes: impl Fn(usize) -> &'a [u32] + Sync,
     u: &[f64],
+    with_power: bool,
     out: &mut Transported,
 ) {
     let hl = mat.history_len();
     let n = streams.n_points();
     out.prev.resize(n * hl, 0.0);
-    out.power_w.resize(n, 0.0);
+    out.power_w.clear();
+    if with_power {
+        out.power_w.resize(n, 0.0);
+    }
     // split the outputs into per-streamline slices (streamlines are contiguous)
     let mut prev_parts = Vec::with_capacity(streams.n_streams());
     let mut power_parts = Vec::with_capacity(streams.n_streams());
@@ -171,7 +176,7 @@ pub fn transport<'a>(
     for s in 0..streams.n_streams() {
         let len = streams.stream_ptr[s + 1] - streams.stream_ptr[s];
         let (a, b) = prev_rest.split_at_mut(len * hl);
-        let (c, d) = power_rest.split_at_mut(len);
+        let (c, d) = power_rest.split_at_mut(if with_power { len } else { 0 });
         prev_parts.push(a);
         power_parts.push(c);
         prev_rest = b;
@@ -197,25 +202,28 @@ pub fn transport<'a>(
         .enumerate()
         .for_each(|(s, (prev, power))| {
             let start = streams.stream_ptr[s];
-            let m = power.len();
+            let m = streams.stream_ptr[s + 1] - start;
+            let step = |p: usize| &steps.steps[steps.of_point[p] as usize];
             let mut cur = vec![0.0; hl];
             let mut next = vec![0.0; hl];
             let fs: Vec<(M3, f64)> = (0..m).map(|j| deformation(start + j)).collect();
-            // S_0 at the last point: any history gives it (the update writes S_0 first)
-            let last = start + m - 1;
-            steps.steps[steps.of_point[last] as usize].update(0, &fs[m - 1].0, &cur, &mut next);
-            cur[..6].copy_from_slice(&next[..6]);
-            cur[6..].iter_mut().for_each(|v| *v = 0.0);
+            // the glassy stress S_0 of every point: the recursion is linear in it
+            let s0: Vec<Sym> = fs
+                .iter()
+                .map(|(f, _)| mat.glassy_isochoric(f, &right_gram(f)).0)
+                .collect();
+            // start from the last point's S_0 and no branch stress
+            cur[..6].copy_from_slice(&s0[m - 1]);
             let mut work = 0.0;
             for pass in 0..2 {
                 for j in 0..m {
                     let p = start + j;
-                    rotate_history(&mut cur, &flow_rotation(streams.dphi[p]));
+                    rotate_about_axle(&mut cur, streams.dphi[p]);
                     if pass == 1 {
                         prev[j * hl..(j + 1) * hl].copy_from_slice(&cur);
                     }
-                    steps.steps[steps.of_point[p] as usize].update(0, &fs[j].0, &cur, &mut next);
-                    if pass == 1 {
+                    step(p).advance(&s0[j], &cur, &mut next);
+                    if pass == 1 && with_power {
                         let up = if j == 0 { m - 1 } else { j - 1 };
                         let dt = streams.dphi[p] / steps.omega;
                         work += viscous_power(&cur, &next, &fs[up].0, &fs[j].0, streams.dphi[p])
@@ -225,7 +233,7 @@ pub fn transport<'a>(
                     }
                     std::mem::swap(&mut cur, &mut next);
                 }
-                if pass == 1 {
+                if pass == 1 && with_power {
                     // the streamline's dissipation is its viscous work, shared among its points
                     // as the small-strain rate shares it (see `Transported::power_w`)
                     let rates: f64 = power.iter().sum();
@@ -288,6 +296,7 @@ mod tests {
             &nodes,
             |e| &cells[e][..],
             &u,
+            true,
             &mut out,
         );
         out.power_w.iter().sum()

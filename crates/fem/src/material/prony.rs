@@ -184,6 +184,19 @@ impl Viscoelastic {
         }
     }
 
+    /// The glassy isochoric stress S_0 = G_0 J^(-2/3) (I - 1/3 tr(C) C^-1) (Pa, Voigt) of the
+    /// deformation `f` with C = F^T F given as `c`, and J^(-2/3).
+    pub fn glassy_isochoric(&self, f: &M3, c: &Sym) -> (Sym, f64) {
+        let jf = det3(f);
+        let tr_c = c[0] + c[1] + c[2];
+        let ci = inverse(c, jf * jf);
+        let j23 = jf.powf(-2.0 / 3.0);
+        let mu0 = self.g0 * j23;
+        let s0 =
+            std::array::from_fn(|i| mu0 * (if i < 3 { 1.0 } else { 0.0 } - tr_c / 3.0 * ci[i]));
+        (s0, j23)
+    }
+
     /// The isochoric second Piola-Kirchhoff stress S_iso = gamma_inf S_0 + sum_k h_k of one
     /// Gauss point's history (Pa, Voigt): the stress of the update that wrote it. The full
     /// S adds the volumetric part p J C^-1, p the kernel's pressure.
@@ -219,6 +232,29 @@ impl ViscoelasticStep<'_> {
     pub fn g_alg(&self) -> f64 {
         self.g_alg
     }
+
+    /// The history recursion of the step alone, for the new glassy stress `s0` (Pa, Voigt):
+    /// h_k = e_k h_k,prev + gamma_k c_k (S_0 - S_0,prev) into `next` (with S_0 itself in its
+    /// first block), from the history `prev` ([S_0,prev, h_1,prev, ...]); returns the isochoric
+    /// stress S_iso = gamma_inf S_0 + sum_k h_k (Pa). What [`Constitutive::update`] does
+    /// once it has S_0; the transport of a history along a streamline needs only this.
+    pub fn advance(&self, s0: &Sym, prev: &[f64], next: &mut [f64]) -> Sym {
+        let m = self.mat;
+        let len = m.history_len();
+        let (prev, next) = (&prev[..len], &mut next[..len]);
+        let ds0: Sym = std::array::from_fn(|i| s0[i] - prev[i]);
+        let mut s: Sym = s0.map(|v| m.gamma_inf * v);
+        let branches = prev[6..].chunks_exact(6).zip(next[6..].chunks_exact_mut(6));
+        let coefficients = self.decay.iter().zip(&self.gain);
+        for ((hp, hn), (&e, &g)) in branches.zip(coefficients) {
+            for i in 0..6 {
+                hn[i] = e * hp[i] + g * ds0[i];
+                s[i] += hn[i];
+            }
+        }
+        next[..6].copy_from_slice(s0);
+        s
+    }
 }
 
 impl Constitutive for ViscoelasticStep<'_> {
@@ -232,28 +268,11 @@ impl Constitutive for ViscoelasticStep<'_> {
 
     fn update(&self, _q: usize, f: &M3, prev: &[f64], next: &mut [f64]) -> PointStress {
         let m = self.mat;
-        let len = m.history_len();
-        let (prev, next) = (&prev[..len], &mut next[..len]);
-        let jf = det3(f);
         let c = right_gram(f);
         let tr_c = c[0] + c[1] + c[2];
-        let ci = inverse(&c, jf * jf);
-        let j23 = jf.powf(-2.0 / 3.0);
+        let (s0, j23) = m.glassy_isochoric(f, &c);
         let mu0 = m.g0 * j23;
-        // S_0 = mu0 (I - tr C / 3 C^-1)
-        let s0: Sym =
-            std::array::from_fn(|i| mu0 * (if i < 3 { 1.0 } else { 0.0 } - tr_c / 3.0 * ci[i]));
-        let ds0: Sym = std::array::from_fn(|i| s0[i] - prev[i]);
-        let mut s: Sym = s0.map(|v| m.gamma_inf * v);
-        let branches = prev[6..].chunks_exact(6).zip(next[6..].chunks_exact_mut(6));
-        let coefficients = self.decay.iter().zip(&self.gain);
-        for ((hp, hn), (&e, &g)) in branches.zip(coefficients) {
-            for i in 0..6 {
-                hn[i] = e * hp[i] + g * ds0[i];
-                s[i] += hn[i];
-            }
-        }
-        next[..6].copy_from_slice(&s0);
+        let s = self.advance(&s0, prev, next);
         let tau = full(&congruence(f, &s));
         // tau_alg = g_alg mu0 dev(b), formed from b directly (tr b = tr C)
         let mu_alg = self.g_alg * mu0;
