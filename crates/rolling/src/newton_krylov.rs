@@ -28,6 +28,26 @@ pub trait SteadyProblem {
     fn tangent(&mut self, u: &[f64], k: &mut CscMatrix) -> Result<(), String>;
     /// Called before each correction and at the end (progress reporting).
     fn progress(&mut self, _state: &Progress) {}
+    /// A problem whose last unknown lies outside the factored pattern (a bordered system such
+    /// as free rolling, where the spin is solved with the state) gives here, after each
+    /// factorisation, the coupling the preconditioner needs (see [`Border`]); `None` (the
+    /// default) when every unknown is on the pattern.
+    fn border(&mut self, _u: &[f64], _pre: &Preconditioner) -> Result<Option<Border>, String> {
+        Ok(None)
+    }
+}
+
+/// The border of a system [K b; c^T d] with one unknown past the factored K: the block upper
+/// triangular preconditioner [K b; 0 S]^-1, S = d - c^T K^-1 b the Schur complement of the
+/// last unknown, applied as tau = t / S, y = K^-1 (r - b tau). GMRES takes at most a few
+/// products more than with K alone (the preconditioned operator differs from the identity by
+/// a rank-one term plus what K misses).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Border {
+    /// dR/dq of the pattern's rows (zero on the held dofs), N per unit of q.
+    pub b: Vec<f64>,
+    /// The Schur complement S of the last unknown.
+    pub schur: f64,
 }
 
 /// Where a solve is: the correction about to be made (or the last one), |R| and the work so
@@ -125,14 +145,14 @@ fn free_norm(r: &[f64], fixed: &[bool]) -> f64 {
 }
 
 /// Assemble the local tangent at `x`, hold the fixed dofs (identity rows and columns scaled
-/// to the largest diagonal entry) and factor it.
+/// to the largest diagonal entry) and factor it; the problem's border with it.
 fn factor<P: SteadyProblem>(
     p: &mut P,
     x: &[f64],
     pre: &mut Preconditioner,
     is_fixed: &[bool],
     rep: &mut Report,
-) -> Result<(), NkError> {
+) -> Result<Option<Border>, NkError> {
     let t = Instant::now();
     let k: &mut CscMatrix = &mut pre.k;
     p.tangent(x, k).map_err(NkError::Problem)?;
@@ -141,16 +161,17 @@ fn factor<P: SteadyProblem>(
         .iter()
         .fold(0.0f64, |m, v| m.max(v.abs()))
         .max(1.0);
-    let mut rhs = vec![0.0; is_fixed.len()];
-    for (d, f) in is_fixed.iter().enumerate() {
+    let mut rhs = vec![0.0; k.n()];
+    for (d, f) in is_fixed.iter().enumerate().take(k.n()) {
         if *f {
             k.constrain(d, 0.0, diag, &mut rhs);
         }
     }
     pre.factor().map_err(|e| NkError::Linear(e.to_string()))?;
+    let border = p.border(x, pre).map_err(NkError::Problem)?;
     rep.factorisations += 1;
     rep.factor_s += t.elapsed().as_secs_f64();
-    Ok(())
+    Ok(border)
 }
 
 /// Solve R(u) = 0 from `u` (updated in place), preconditioned by `pre` (on the problem's
@@ -187,9 +208,13 @@ pub fn solve<P: SteadyProblem>(
     let reference = scale.max(1e-30);
     let mut rn = free_norm(&r, &is_fixed);
     let target = options.tolerance * reference;
-    if !factored && (rn > target || options.min_newton > 0) {
-        factor(problem, u, pre, &is_fixed, &mut rep)?;
-    }
+    let mut border = if !factored && (rn > target || options.min_newton > 0) {
+        factor(problem, u, pre, &is_fixed, &mut rep)?
+    } else if factored {
+        problem.border(u, pre).map_err(NkError::Problem)?
+    } else {
+        None
+    };
     let mut du = vec![0.0; n];
     let mut trial = vec![0.0; n];
     let mut forcing = options.forcing.max(1e-8);
@@ -224,6 +249,7 @@ pub fn solve<P: SteadyProblem>(
             let problem_ref = &mut *problem;
             let rep_ref = &mut rep;
             let pre_ref = &*pre;
+            let border_ref = border.as_ref();
             gmres(
                 &b,
                 &mut du,
@@ -255,7 +281,18 @@ pub fn solve<P: SteadyProblem>(
                 },
                 |v, out| {
                     out.copy_from_slice(v);
-                    pre_ref.apply(out);
+                    match border_ref {
+                        None => pre_ref.apply(out),
+                        Some(bd) => {
+                            let m = bd.b.len();
+                            let tau = v[m] / bd.schur;
+                            for (o, b) in out[..m].iter_mut().zip(&bd.b) {
+                                *o -= b * tau;
+                            }
+                            pre_ref.apply(&mut out[..m]);
+                            out[m] = tau;
+                        }
+                    }
                 },
                 forcing,
                 options.restart,
@@ -293,7 +330,7 @@ pub fn solve<P: SteadyProblem>(
             step *= 0.5;
         }
         if !accepted || gm.iterations > options.refactor_after || !gm.converged {
-            factor(problem, u, pre, &is_fixed, &mut rep)?;
+            border = factor(problem, u, pre, &is_fixed, &mut rep)?;
         }
         if !accepted && step < 0.01 {
             // one more chance with the fresh factorisation; give up if it failed before

@@ -17,22 +17,6 @@ use roadgrip_state::{write_document, Document, StateError};
 use std::path::Path;
 use std::time::Instant;
 
-/// Longitudinal slip stiffness C_kappa = -dFx/dkappa at free rolling (N per unit slip ratio),
-/// from the free-rolling search's two solves nearest to omega_free (kappa = 1 - omega /
-/// omega_free, so dkappa = -domega / omega_free).
-pub fn slip_stiffness(secant: &[(f64, f64)], omega_free: f64) -> f64 {
-    let mut pts = secant.to_vec();
-    pts.sort_by(|a, b| {
-        (a.0 - omega_free)
-            .abs()
-            .total_cmp(&(b.0 - omega_free).abs())
-    });
-    match pts.as_slice() {
-        [a, b, ..] if a.0 != b.0 => (b.1 - a.1) / (b.0 - a.0) * omega_free,
-        _ => f64::NAN,
-    }
-}
-
 /// Cornering stiffness -dFy/dalpha at alpha -> 0 (N/deg) from the points at kappa = 0 with the
 /// smallest nonzero slip angle and the free-rolling point.
 pub fn cornering_stiffness(points: &[PointResult]) -> Option<f64> {

@@ -419,22 +419,23 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             return Err(fail(e, &points, outcome));
         }
     }
-    let mut secant: Vec<(f64, f64)> = Vec::new();
     let omega0 = problem.drive.omega_rad_s; // V / R_e estimated at speed by the roll-up
-    let free = free_rolling(&mut problem, &mut solver, &mut u, omega0, |w, f, rep| {
-        secant.push((w, f.wrench.fx_n));
-        say(format!(
-            "omega {w:.4} rad/s: axle torque {:.3} N m, Fx {:.2} N, {} corrections ({} J-products)",
-            f.axle_torque_nm, f.wrench.fx_n, rep.newton, rep.krylov
-        ));
-    });
-    let (omega_free, free_fig, free_reps) = match free {
+    let free = free_rolling(&mut problem, &mut solver, &mut u, omega0);
+    let (omega_free, free_fig, free_reps, slip_stiffness) = match free {
         Ok(v) => v,
         Err(e) => {
             let outcome = outcome_of("free rolling", &e);
             return Err(fail(format!("free rolling: {e}"), &points, outcome));
         }
     };
+    say(format!(
+        "free rolling at omega {omega_free:.4} rad/s: axle torque {:.2e} N m, Fx {:.2} N, {} corrections ({} J-products); slip stiffness {:.1} kN",
+        free_fig.axle_torque_nm,
+        free_fig.wrench.fx_n,
+        free_reps[0].newton,
+        free_reps[0].krylov,
+        slip_stiffness / 1e3
+    ));
     let last_rep = free_reps.last().cloned().unwrap_or_default();
     reports.extend(free_reps);
     problem.drive.omega_rad_s = omega_free;
@@ -469,7 +470,6 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         ));
         points.push(point_result(&problem.drive, kappa, t_mean, &f, &last));
     }
-    let slip_stiffness = crate::output::slip_stiffness(&secant, omega_free);
     let section = crate::section::section_cells(&inp.mesh)
         .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
     let state = crate::output::state(

@@ -7,9 +7,10 @@
 //! the rubber's dashpots and the interface friction dissipate it. At free rolling (T = 0) the
 //! rolling resistance is F_RR = -Fx = P_viscous / V (plus the small frictional part).
 
-use crate::newton_krylov::{self, Report};
+use crate::newton_krylov::{self, Border, Progress, Report, SteadyProblem};
 use crate::preconditioner::Preconditioner;
 use crate::problem::{node_x, Rolling, Rubber};
+use roadgrip_fem::sparse::CscMatrix;
 use roadgrip_state::rolling::{EnergyBalance, Wrench};
 
 /// The solver of a rolling model: the preconditioner's factorisation on the model's pattern,
@@ -48,6 +49,16 @@ impl Solver {
         problem: &mut Rolling<'_>,
         u: &mut [f64],
     ) -> Result<Report, newton_krylov::NkError> {
+        self.solve_problem(problem, u)
+    }
+
+    /// Solve a problem on the rolling model's pattern (the model itself, or free rolling
+    /// bordered by the spin) from `u` (updated).
+    fn solve_problem<P: SteadyProblem>(
+        &mut self,
+        problem: &mut P,
+        u: &mut [f64],
+    ) -> Result<Report, newton_krylov::NkError> {
         let rep = newton_krylov::solve(
             problem,
             u,
@@ -79,17 +90,7 @@ pub fn figures(problem: &mut Rolling<'_>, u: &[f64]) -> Result<PointFigures, Str
     let mut r = vec![0.0; u.len()];
     problem.residual_with_power(u, &mut r)?;
     let m = problem.model;
-    // the rim's reactions: R on the held dofs is the force the rim applies to the tire
-    let mut torque = 0.0;
-    for &(d, _) in &m.fixed {
-        let n = d / 3;
-        let x = node_x(m, u, n);
-        match d % 3 {
-            0 => torque += x[2] * r[d],
-            2 => torque -= x[0] * r[d],
-            _ => {}
-        }
-    }
+    let torque = axle_torque(problem, u, &r);
     let c = m.contact.as_ref().expect("a rolling model has a road");
     let mut w = Wrench::default();
     let mut friction_w = 0.0;
@@ -126,75 +127,162 @@ pub fn figures(problem: &mut Rolling<'_>, u: &[f64]) -> Result<PointFigures, Str
     })
 }
 
-/// The free-rolling spin: the omega at which the axle torque vanishes, by the secant method
-/// from `omega0` (rad/s), each point continued from the last. Every solve makes at least one
-/// correction, so that the torque follows the small changes of omega near the root (within
-/// the solver's tolerance the state would otherwise stay put and the secant divide by
-/// noise), and no secant step changes omega by more than MAX_SECANT_STEP. Returns omega, the
-/// figures and the reports of the solves.
+/// The torque about +y (N m) the rim applies to the tire at `u`, from the residual `r` there:
+/// on the held dofs R is the force of the rim on the tire.
+fn axle_torque(problem: &Rolling<'_>, u: &[f64], r: &[f64]) -> f64 {
+    let m = problem.model;
+    let mut torque = 0.0;
+    for &(d, _) in &m.fixed {
+        let x = node_x(m, u, d / 3);
+        match d % 3 {
+            0 => torque += x[2] * r[d],
+            2 => torque -= x[0] * r[d],
+            _ => {}
+        }
+    }
+    torque
+}
+
+/// Free rolling: the spin at which the axle torque vanishes, solved with the state as one
+/// bordered system ([`FreeSpin`]) from `omega0` (rad/s) and the state `u` solved there, and
+/// the longitudinal slip stiffness -dFx/dkappa at it (N) from one more solve SLIP_PROBE below
+/// (braking); `u` and the problem are left at free rolling. Returns omega, the figures, the
+/// reports of the solves and the slip stiffness.
 pub fn free_rolling(
     problem: &mut Rolling<'_>,
     solver: &mut Solver,
     u: &mut [f64],
     omega0: f64,
-    on_point: impl FnMut(f64, &PointFigures, &Report),
-) -> Result<(f64, PointFigures, Vec<Report>), String> {
-    let min_newton = solver.options.min_newton;
-    solver.options.min_newton = 1;
-    let found = secant(problem, solver, u, omega0, on_point);
-    solver.options.min_newton = min_newton;
-    found
-}
-
-fn secant(
-    problem: &mut Rolling<'_>,
-    solver: &mut Solver,
-    u: &mut [f64],
-    omega0: f64,
-    mut on_point: impl FnMut(f64, &PointFigures, &Report),
-) -> Result<(f64, PointFigures, Vec<Report>), String> {
-    let mut reports = Vec::new();
-    let mut eval = |problem: &mut Rolling<'_>, solver: &mut Solver, u: &mut [f64], omega: f64| {
-        problem.drive.omega_rad_s = omega;
-        let rep = solver
-            .solve(problem, u)
-            .map_err(|e| format!("at omega = {omega:.4} rad/s: {e}"))?;
-        let f = figures(problem, u)?;
-        on_point(omega, &f, &rep);
-        reports.push(rep);
-        Ok::<_, String>(f)
+) -> Result<(f64, PointFigures, Vec<Report>, f64), String> {
+    let n = u.len();
+    let mut y = u.to_vec();
+    y.push(0.0);
+    let radius = problem.drive.speed_m_s / omega0;
+    let mut spin = FreeSpin {
+        problem: &mut *problem,
+        omega_ref: omega0,
+        radius,
     };
-    let (mut w0, mut f0) = (omega0, eval(problem, solver, u, omega0)?);
-    let (mut w1, mut f1) = (omega0 * 1.003, eval(problem, solver, u, omega0 * 1.003)?);
-    for _ in 0..10 {
-        let (t0, t1) = (f0.axle_torque_nm, f1.axle_torque_nm);
-        if t1 == t0 {
-            break;
-        }
-        let step = (-t1 * (w1 - w0) / (t1 - t0)).clamp(-MAX_SECANT_STEP * w1, MAX_SECANT_STEP * w1);
-        let w2 = w1 + step;
-        let done = step.abs() <= FREE_ROLLING_TOLERANCE * w1;
-        (w0, f0) = (w1, f1);
-        w1 = w2;
-        f1 = eval(problem, solver, u, w1)?;
-        if done {
-            return Ok((w1, f1, reports));
-        }
-    }
-    Err(format!(
-        "free rolling not found: the axle torque is {:.3} N m at omega = {w1:.5} rad/s after 12 solves",
-        f1.axle_torque_nm
-    ))
+    let rep = solver
+        .solve_problem(&mut spin, &mut y)
+        .map_err(|e| format!("from omega = {omega0:.4} rad/s: {e}"))?;
+    let omega = spin.omega(y[n]);
+    u.copy_from_slice(&y[..n]);
+    let mut reports = vec![rep];
+    problem.drive.omega_rad_s = omega;
+    let free = figures(problem, u)?;
+    // the slip stiffness: a braking probe, continued from free rolling
+    let u_free = u.to_vec();
+    let probe = omega * (1.0 - SLIP_PROBE);
+    problem.drive.omega_rad_s = probe;
+    let min_newton = std::mem::replace(&mut solver.options.min_newton, 1);
+    let probed = solver.solve(problem, u);
+    solver.options.min_newton = min_newton;
+    let rep = probed.map_err(|e| format!("the slip probe at omega = {probe:.4} rad/s: {e}"))?;
+    reports.push(rep);
+    let braked = figures(problem, u)?;
+    let stiffness = -(braked.wrench.fx_n - free.wrench.fx_n) / SLIP_PROBE;
+    // back to free rolling (the figures refresh the transported fields there)
+    u.copy_from_slice(&u_free);
+    problem.drive.omega_rad_s = omega;
+    let free = figures(problem, u)?;
+    Ok((omega, free, reports, stiffness))
 }
 
-/// Free rolling is found when the secant step changes omega by less than this fraction
-/// (a slip ratio of 1e-5).
-pub const FREE_ROLLING_TOLERANCE: f64 = 1e-5;
+/// The slip ratio of the braking probe that gives the longitudinal slip stiffness at free
+/// rolling (well inside the linear range: on the PIARC tire Fx saturates near 5 %).
+pub const SLIP_PROBE: f64 = 1e-3;
 
-/// The largest change of omega in one secant step, as a fraction (a slip ratio of 1 %: the
-/// torque saturates with the friction beyond a few per cent, where a secant through two
-/// points near the root overshoots).
-pub const MAX_SECANT_STEP: f64 = 0.01;
+/// Free rolling as one system: the model's unknowns and the spin, omega = omega_ref (1 + q /
+/// radius) with q (m) the change of the circumferential travel of a point at `radius` per
+/// radian, closed by the axle torque T(u, omega) / radius = 0 (N). The torque's row is not on
+/// the factored pattern; the preconditioner takes it through the Schur complement of q
+/// ([`Border`]).
+struct FreeSpin<'p, 'm> {
+    problem: &'p mut Rolling<'m>,
+    omega_ref: f64,
+    radius: f64,
+}
+
+impl FreeSpin<'_, '_> {
+    fn omega(&self, q: f64) -> f64 {
+        self.omega_ref * (1.0 + q / self.radius)
+    }
+
+    /// The residual with the torque's row, the rim's reactions left in (the solver holds
+    /// them); returns the force scale.
+    fn full_residual(&mut self, y: &[f64], r: &mut [f64]) -> Result<f64, String> {
+        let n = y.len() - 1;
+        self.problem.drive.omega_rad_s = self.omega(y[n]);
+        let scale = self.problem.residual(&y[..n], &mut r[..n])?;
+        r[n] = axle_torque(self.problem, &y[..n], &r[..n]) / self.radius;
+        Ok(scale)
+    }
+}
+
+impl SteadyProblem for FreeSpin<'_, '_> {
+    fn n_dofs(&self) -> usize {
+        self.problem.n_dofs() + 1
+    }
+    fn fixed(&self) -> &[usize] {
+        self.problem.fixed()
+    }
+    fn residual(&mut self, y: &[f64], r: &mut [f64]) -> Result<f64, String> {
+        self.full_residual(y, r)
+    }
+    fn tangent(&mut self, y: &[f64], k: &mut CscMatrix) -> Result<(), String> {
+        let n = y.len() - 1;
+        self.problem.drive.omega_rad_s = self.omega(y[n]);
+        self.problem.tangent(&y[..n], k)
+    }
+    fn progress(&mut self, state: &Progress) {
+        self.problem.progress(state);
+    }
+    /// b = dR/dq and d = dT/dq / radius by differences in q, c^T K^-1 b by a directional
+    /// difference of the torque along K^-1 b.
+    fn border(&mut self, y: &[f64], pre: &Preconditioner) -> Result<Option<Border>, String> {
+        let n = y.len() - 1;
+        let mut held = vec![false; n];
+        for &d in self.problem.fixed() {
+            held[d] = true;
+        }
+        let mut r0 = vec![0.0; n + 1];
+        let mut r1 = vec![0.0; n + 1];
+        self.full_residual(y, &mut r0)?;
+        let dq = 1e-6 * self.radius;
+        let mut yq = y.to_vec();
+        yq[n] += dq;
+        self.full_residual(&yq, &mut r1)?;
+        let b: Vec<f64> = (0..n)
+            .map(|i| if held[i] { 0.0 } else { (r1[i] - r0[i]) / dq })
+            .collect();
+        let d = (r1[n] - r0[n]) / dq;
+        let mut z = b.clone();
+        pre.apply(&mut z);
+        let zn = z.iter().map(|v| v * v).sum::<f64>().sqrt();
+        let cz = if zn > 0.0 {
+            let un = y[..n].iter().map(|v| v * v).sum::<f64>().sqrt();
+            let eps = newton_krylov::DIFFERENCE_STEP * (1.0 + un) / zn;
+            let mut yz = y.to_vec();
+            for (a, v) in yz[..n].iter_mut().zip(&z) {
+                *a += eps * v;
+            }
+            self.full_residual(&yz, &mut r1)?;
+            (r1[n] - r0[n]) / eps
+        } else {
+            0.0
+        };
+        // leave the model at the state it was called at
+        self.full_residual(y, &mut r0)?;
+        let schur = d - cz;
+        if !schur.is_finite() || schur == 0.0 {
+            return Err(format!(
+                "free rolling: the axle torque does not respond to the spin (Schur complement {schur:e})"
+            ));
+        }
+        Ok(Some(Border { b, schur }))
+    }
+}
 
 /// Move the operating point from the solved one to another, the spin and slip angle going
 /// linearly from (omega_from, alpha_from) to (omega_to, alpha_to) rad/s, rad, halving a step

@@ -194,16 +194,12 @@ fn viscoelastic_free_rolling() -> (PointFigures, f64) {
         |what, r| eprintln!("rolling up: {what}: {} corrections", r.newton),
     )
     .unwrap();
-    let (omega, f, _) = free_rolling(&mut p, &mut solver, &mut u, omega0, |w, f, r| {
-        eprintln!(
-            "omega {w}: T {} N m, Fx {} N, {} corrections, {} products",
-            f.axle_torque_nm, f.wrench.fx_n, r.newton, r.krylov
-        )
-    })
-    .unwrap();
+    let (omega, f, reps, stiffness) = free_rolling(&mut p, &mut solver, &mut u, omega0).unwrap();
     let r_e = v / omega;
     eprintln!(
-        "free rolling at {omega} rad/s (R_e {r_e} m, loaded {loaded} m, free {r_free} m): {f:?}"
+        "free rolling at {omega} rad/s (R_e {r_e} m, loaded {loaded} m, free {r_free} m; \
+         {} corrections, {} products; slip stiffness {stiffness} N): {f:?}",
+        reps[0].newton, reps[0].krylov
     );
     (f, loaded)
 }
