@@ -4,7 +4,10 @@
 //! (time dt = dphi / omega) the material point moves from x_up to x while the road moves by
 //! v_road dt, so the tangential slip increment is
 //!
-//! Delta s = (x - x_up)_xy - v_road dt    (m; the road is the plane z = z_road).
+//! Delta s = theta ((x - x_up)_xy - v_road dt)    (m; the road is the plane z = z_road),
+//!
+//! theta the part of the segment on the road ([`entry_fraction`]: 1 inside the patch, the
+//! fraction beyond the contact edge at the first node, which the gaps of the two nodes give).
 //!
 //! The tangential traction is transported along the ring like any history: the trial traction
 //! t_trial = t_up + k_T Delta s sticks while |t_trial| <= mu p and is returned to the Coulomb
@@ -76,7 +79,13 @@ pub fn steady_contact(
 ) -> ContactPoint {
     let kt = drive.stick_stiffness_pa_m;
     let dt = drive.time_for(st.dphi);
-    let (q, r) = map_traction(road, law, drive, st);
+    let Mapped {
+        q,
+        r,
+        dt_dx,
+        dt_dx_up,
+        dt_dw,
+    } = map_traction(road, law, drive, st);
     let n = q.normal;
     let p = r.pressure_pa;
     let t = st.s.map(|c| kt * c);
@@ -94,18 +103,6 @@ pub fn steady_contact(
         }
         if let Some(k) = k {
             k.iter_mut().for_each(|v| *v = 0.0);
-            // the kinematic part of dt_map/dx (through dx_rel, which x_up enters with a
-            // minus): dt_map/dx less the pressure's part mu t^ (x) dp/dx when sliding
-            let tm = r.traction_pa;
-            let size = (tm[0] * tm[0] + tm[1] * tm[1] + tm[2] * tm[2]).sqrt();
-            let mut dt_kin = r.dt_dx;
-            if r.sliding && size > 0.0 {
-                for i in 0..3 {
-                    for j in 0..3 {
-                        dt_kin[i][j] -= drive.mu * tm[i] / size * r.dp_dx[j];
-                    }
-                }
-            }
             for i in 0..3 {
                 // F = A (p n - k_T s): by w_z, x and s
                 let df_w = area * n[i] * r.dp_dw;
@@ -120,10 +117,10 @@ pub fn steady_contact(
                 k[(6 + i) * nd + 9 + i] = area * kt;
                 // g = A (k_T s - t_map)
                 let row = (9 + i) * nd;
-                k[row + 2] = -area * r.dt_dw[i];
+                k[row + 2] = -area * dt_dw[i];
                 for j in 0..3 {
-                    k[row + 3 + j] = area * dt_kin[i][j];
-                    k[row + 6 + j] = -area * r.dt_dx[i][j];
+                    k[row + 3 + j] = -area * dt_dx_up[i][j];
+                    k[row + 6 + j] = -area * dt_dx[i][j];
                     if st.s_up.is_some() {
                         k[row + 12 + j] = -area * kt * r.dt_dprev[i][j];
                     }
@@ -149,26 +146,58 @@ pub fn mapped_traction(
     drive: &Drive,
     st: &NodeState<'_>,
 ) -> [f64; 3] {
-    map_traction(road, law, drive, st).1.traction_pa
+    map_traction(road, law, drive, st).r.traction_pa
+}
+
+/// The return mapping at a node with its derivatives by the node's position, the upstream
+/// node's and the road's.
+struct Mapped {
+    q: RoadPoint,
+    /// Pressure, traction, slip state, dissipation, dp/dx, dp/dw, dt/dt_up.
+    r: PointResponse,
+    /// dt_i/dx_j, dt_i/dx_up,j (Pa/m) and dt_i/dw_z (Pa/m).
+    dt_dx: [[f64; 3]; 3],
+    dt_dx_up: [[f64; 3]; 3],
+    dt_dw: [f64; 3],
+}
+
+/// The part of the segment from the upstream node that lies on the road, theta, and its
+/// derivatives by the two gaps: the material point slides against the road only from where
+/// it touches. With the gaps measured from the edge of the penalty's smoothing band (where the
+/// pressure starts), g = gap - delta: theta = 1 when the upstream node touches (g_up <= 0),
+/// theta = -g / (g_up - g) when only this node does (the contact edge where the gap,
+/// linear along the segment, crosses zero), 0 when neither does (no pressure, no traction).
+/// Continuous in both gaps; without it the first node of the patch would carry the traction
+/// of a whole segment's slip, most of it in the air (on the coarse PIARC tire 51 kPa at an
+/// edge pressure of 82 kPa, an error of the order of the segment length).
+fn entry_fraction(gap: f64, gap_up: f64, smoothing: f64) -> (f64, f64, f64) {
+    let (g, gu) = (gap - smoothing, gap_up - smoothing);
+    if gu <= 0.0 {
+        (1.0, 0.0, 0.0)
+    } else if g < 0.0 {
+        let d = gu - g;
+        (-g / d, -gu / (d * d), g / (d * d))
+    } else {
+        (0.0, 0.0, 0.0)
+    }
 }
 
 /// The road below the node and the return mapping from the upstream traction k_T s_up over
-/// the node's slip increment.
-fn map_traction(
-    road: &Road,
-    law: &PenaltyLaw,
-    drive: &Drive,
-    st: &NodeState<'_>,
-) -> (RoadPoint, PointResponse) {
+/// the part of the node's slip increment on the road ([`entry_fraction`]), with the
+/// derivatives.
+fn map_traction(road: &Road, law: &PenaltyLaw, drive: &Drive, st: &NodeState<'_>) -> Mapped {
     let dt = drive.time_for(st.dphi);
     let v = drive.road_velocity();
     let (x, x_up) = (st.x, st.x_up);
     let q = road.gap_and_normal(x, st.w);
-    let dx_rel = [
+    let q_up = road.gap_and_normal(x_up, st.w);
+    let (theta, dth_dg, dth_dg_up) = entry_fraction(q.gap_m, q_up.gap_m, law.smoothing_m);
+    let d0 = [
         x[0] - x_up[0] - v[0] * dt,
         x[1] - x_up[1] - v[1] * dt,
         x[2] - x_up[2],
     ];
+    let dx_rel = d0.map(|c| theta * c);
     let kt = drive.stick_stiffness_pa_m;
     let friction = Friction {
         mu: drive.mu,
@@ -176,7 +205,42 @@ fn map_traction(
     };
     let t_up = st.s_up.map_or([0.0; 3], |s| s.map(|c| kt * c));
     let r = frictional_point(&q, &dx_rel, &t_up, law, Some(&friction));
-    (q, r)
+    // dt/d(dx_rel) (the kinematic part): dt/dx less the pressure's part mu t^ (x) dp/dx when
+    // sliding, and the same split of dt/dw
+    let tm = r.traction_pa;
+    let size = (tm[0] * tm[0] + tm[1] * tm[1] + tm[2] * tm[2]).sqrt();
+    let slide = if r.sliding && size > 0.0 {
+        tm.map(|c| drive.mu * c / size)
+    } else {
+        [0.0; 3]
+    };
+    let kin: [[f64; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| r.dt_dx[i][j] - slide[i] * r.dp_dx[j]));
+    // dt/dtheta = kin d0; dx_rel = theta d0 with d0 = x - x_up - v dt, theta of both gaps
+    let dt_dth: [f64; 3] = std::array::from_fn(|i| (0..3).map(|j| kin[i][j] * d0[j]).sum());
+    let n = q.normal;
+    let n_up = q_up.normal;
+    let dt_dx = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            theta * kin[i][j] + slide[i] * r.dp_dx[j] + dt_dth[i] * dth_dg * n[j]
+        })
+    });
+    let dt_dx_up = std::array::from_fn(|i| {
+        std::array::from_fn(|j| -theta * kin[i][j] + dt_dth[i] * dth_dg_up * n_up[j])
+    });
+    let dt_dw = std::array::from_fn(|i| {
+        let pressure = slide[i] * r.dp_dw;
+        theta * (r.dt_dw[i] - pressure)
+            + pressure
+            + dt_dth[i] * (dth_dg * q.dgap_dw + dth_dg_up * q_up.dgap_dw)
+    });
+    Mapped {
+        q,
+        r,
+        dt_dx,
+        dt_dx_up,
+        dt_dw,
+    }
 }
 
 #[cfg(test)]
@@ -205,11 +269,18 @@ mod tests {
     /// the upstream traction: stick (small), slip (large), inside the smoothing band; with
     /// and without an upstream contact node.
     fn fd_check(t_up: [f64; 2], gap_offset: f64) {
+        // the upstream node off the road (the patch's edge, 0 < theta < 1) and on it
+        for up_z in [-0.2899, -0.29 - 3.0e-5] {
+            fd_check_at(t_up, gap_offset, up_z);
+        }
+    }
+
+    fn fd_check_at(t_up: [f64; 2], gap_offset: f64, up_z: f64) {
         let d = drive(0.8);
         let kt = d.stick_stiffness_pa_m;
         for with_up in [true, false] {
             let nd = if with_up { 15 } else { 12 };
-            let x_up = [0.003, 0.01, -0.2899];
+            let x_up = [0.003, 0.01, up_z];
             let x = [0.0, 0.0101, -0.29 - gap_offset];
             let s_up0 = [t_up[0] / kt, t_up[1] / kt, 0.0];
             let s0 = [1.1e-4, -2.0e-5, 0.0];
@@ -247,7 +318,7 @@ mod tests {
                     let fd = (rp[row] - rm[row]) / (2.0 * h);
                     assert!(
                         (fd - k[row * nd + col]).abs() <= 1e-5 * scale,
-                        "K[{row}][{col}]: {} vs FD {fd} (t_up {t_up:?}, upstream {with_up})",
+                        "K[{row}][{col}]: {} vs FD {fd} (t_up {t_up:?}, upstream {with_up}, at z {up_z})",
                         k[row * nd + col]
                     );
                 }
@@ -268,6 +339,41 @@ mod tests {
     #[test]
     fn test_steady_contact_tangent_matches_finite_differences_in_the_smoothing_band() {
         fd_check([2.0e5, 1.0e5], 2.0e-6);
+    }
+
+    #[test]
+    fn test_the_first_node_on_the_road_slides_only_over_the_part_of_its_segment_in_contact() {
+        // the upstream node 1 mm above the road, this one 10 um into it (beyond the 10 um
+        // smoothing band: 20 um past the pressure's edge): 20 / 1020 of the segment is on the
+        // road, so the stick traction is k_T times that part of the slip
+        let d = drive(0.8);
+        let kt = d.stick_stiffness_pa_m;
+        let dphi = 0.01;
+        let dt = d.time_for(dphi);
+        let v = d.road_velocity();
+        let x = [0.0, 0.0, -0.29 - 1.0e-5];
+        // upstream where the road point under this node was a step ago, plus 0.1 mm of slip
+        let x_up = [-v[0] * dt - 1.0e-4, -v[1] * dt, -0.29 + 1.0e-3];
+        let st = NodeState {
+            area: 1e-4,
+            dphi,
+            x_up: &x_up,
+            x: &x,
+            w: &[0.0; 3],
+            s: &[0.0; 3],
+            s_up: None,
+        };
+        let t = mapped_traction(&ROAD, &LAW, &d, &st);
+        let theta = 2.0e-5 / (1.0e-3 - 1.0e-5 + 2.0e-5);
+        let slip = [x[0] - x_up[0] - v[0] * dt, x[1] - x_up[1] - v[1] * dt];
+        for i in 0..2 {
+            let expect = kt * theta * slip[i];
+            assert!(
+                (t[i] - expect).abs() <= 1e-9 * kt * 1e-4,
+                "{t:?} vs {expect}"
+            );
+        }
+        assert!(t[0].hypot(t[1]) < 0.8 * LAW.penalty_pa_m * 1.0e-5, "sticks");
     }
 
     #[test]

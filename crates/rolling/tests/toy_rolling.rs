@@ -145,8 +145,9 @@ fn table_2_1() -> Material {
 }
 
 /// The viscoelastic toy rolled up from its static state (frictionless, then friction
-/// engaged) and rolling free: the figures and the loaded radius.
-fn viscoelastic_free_rolling() -> (PointFigures, f64) {
+/// engaged) and rolling free: the figures, the effective rolling radius, and the loaded and
+/// the free (unloaded tread) radius.
+fn viscoelastic_free_rolling() -> (PointFigures, f64, f64, f64) {
     let mat = table_2_1();
     let law = Viscoelastic::from_material(&mat, 30.0).unwrap();
     // the static footprint with the rubber's relaxed shear modulus and its bulk modulus
@@ -201,19 +202,35 @@ fn viscoelastic_free_rolling() -> (PointFigures, f64) {
          {} corrections, {} products; slip stiffness {stiffness} N): {f:?}",
         reps[0].newton, reps[0].krylov
     );
-    (f, loaded)
+    (f, r_e, loaded, r_free)
 }
 
 #[test]
 fn test_viscoelastic_free_rolling_resists_and_needs_no_torque() {
-    let (f, loaded) = viscoelastic_free_rolling();
+    let (f, r_e, loaded, r_free) = viscoelastic_free_rolling();
     // the dashpots take power and the road holds the tire back
     assert!(f.energy.viscous_w > 0.0);
     assert!(f.wrench.fx_n < 0.0, "Fx {}", f.wrench.fx_n);
-    // no torque at free rolling: within the secant's tolerance
+    // no torque at free rolling: the bordered solve's torque row is within the tolerance
     assert!(
         f.axle_torque_nm.abs() < 1e-3 * LOAD_N * loaded,
         "T {}",
         f.axle_torque_nm
+    );
+    // a rolling tire's effective radius lies between its loaded and its free radius
+    assert!(
+        loaded < r_e && r_e < r_free,
+        "R_e {r_e} m, loaded {loaded} m, free {r_free} m"
+    );
+    // the power the road puts in is what the dashpots and friction take: -2.1 % on this
+    // 48-segment toy (its discretisation error; the PIARC refinement study is in
+    // docs/validation.md), held within 3 %
+    assert!(
+        f.energy.relative_error.abs() < 0.03,
+        "power balance {:+.4}: input {} W, dashpots {} W, friction {} W",
+        f.energy.relative_error,
+        f.energy.input_w,
+        f.energy.viscous_w,
+        f.energy.friction_w
     );
 }
