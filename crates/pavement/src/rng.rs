@@ -1,31 +1,19 @@
 //! A small seeded PRNG: xoshiro256** (Blackman and Vigna, 2018) seeded through SplitMix64, so
 //! every synthetic surface is reproducible from its seed on any machine.
 
+use roadgrip_state::rng::SplitMix64;
+
 /// xoshiro256** generator.
 #[derive(Debug, Clone)]
 pub struct Rng {
     s: [u64; 4],
 }
 
-/// One SplitMix64 step: advances `state` and returns a well-mixed 64-bit value.
-pub fn splitmix64(state: &mut u64) -> u64 {
-    *state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    let mut z = *state;
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
-
 impl Rng {
     pub fn new(seed: u64) -> Self {
-        let mut st = seed;
+        let mut st = SplitMix64::new(seed);
         Rng {
-            s: [
-                splitmix64(&mut st),
-                splitmix64(&mut st),
-                splitmix64(&mut st),
-                splitmix64(&mut st),
-            ],
+            s: [st.next_u64(), st.next_u64(), st.next_u64(), st.next_u64()],
         }
     }
 
@@ -66,21 +54,13 @@ impl Rng {
 
 /// A stateless uniform deviate in [0, 1) for item `index` of stream `seed` (order-free draws).
 pub fn hash_uniform(seed: u64, index: u64) -> f64 {
-    let mut st = seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03);
-    (splitmix64(&mut st) >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    let mut st = SplitMix64::new(seed ^ index.wrapping_mul(0xD1B5_4A32_D192_ED03));
+    (st.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn splitmix64_reference_values() {
-        // Reference outputs of SplitMix64 from seed 1234567 (Vigna's splitmix64.c).
-        let mut s = 1234567u64;
-        assert_eq!(splitmix64(&mut s), 6457827717110365317);
-        assert_eq!(splitmix64(&mut s), 3203168211198807973);
-    }
 
     #[test]
     fn uniform_mean_and_variance() {

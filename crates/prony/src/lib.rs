@@ -26,7 +26,6 @@ pub mod plots;
 pub mod points;
 pub mod report;
 pub mod reshift;
-pub mod rng;
 pub mod search;
 pub mod shifting;
 pub mod stage;

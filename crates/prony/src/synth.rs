@@ -4,8 +4,8 @@
 //! is `data/rheology/piarc_sbr_dsr_synthetic.csv`, regenerated bit for bit by
 //! `prony-fit synth --out data/rheology/piarc_sbr_dsr_synthetic.csv`.
 
-use crate::rng::SplitMix64;
 use roadgrip_state::material::Wlf;
+use roadgrip_state::rng::SplitMix64;
 use std::fmt::Write;
 
 /// Thesis Table 2.1 (g_k in Pa, tau_k in s) and g_inf.

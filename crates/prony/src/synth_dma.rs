@@ -18,7 +18,7 @@
 //! `prony-fit synth-dma --out data/rheology/dma_tensile_glass_transition_synthetic.csv`
 //! regenerates the committed file bit for bit.
 
-use crate::rng::SplitMix64;
+use roadgrip_state::rng::SplitMix64;
 use std::fmt::Write;
 
 /// Glass-transition (shift reference) temperature, degC.

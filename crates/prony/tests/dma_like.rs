@@ -9,7 +9,7 @@
 mod common;
 
 use common::{fit, scratch, write};
-use roadgrip_prony::rng::SplitMix64;
+use roadgrip_state::rng::SplitMix64;
 use std::fmt::Write;
 
 fn dma_csv(seed: u64) -> String {

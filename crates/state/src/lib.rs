@@ -21,6 +21,7 @@ pub mod operating;
 pub mod progress;
 pub mod provenance;
 pub mod reference_program;
+pub mod rng;
 pub mod rolling;
 pub mod run;
 pub mod scenario;

@@ -1,6 +1,7 @@
 //! SplitMix64 (Steele, Lea and Flood, "Fast splittable pseudorandom number generators",
 //! OOPSLA 2014): a small, fully specified 64-bit generator, so a seeded data set is the same
-//! on every machine. Normal deviates by the Box-Muller transform.
+//! on every machine. The stages draw from it directly (prony-fit's synthetic data) or seed a
+//! larger generator with it (pave-surface's xoshiro256**).
 
 /// SplitMix64 state.
 #[derive(Debug, Clone)]
@@ -11,6 +12,7 @@ impl SplitMix64 {
         SplitMix64(seed)
     }
 
+    /// One step: advances the state and returns a well-mixed 64-bit value.
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
@@ -41,5 +43,13 @@ mod tests {
         let mut r = SplitMix64::new(0);
         assert_eq!(r.next_u64(), 0xE220_A839_7B1D_CDAF);
         assert_eq!(r.next_u64(), 0x6E78_9E6A_A1B9_65F4);
+    }
+
+    #[test]
+    fn splitmix64_reference_values() {
+        // Reference outputs of SplitMix64 from seed 1234567 (Vigna's splitmix64.c).
+        let mut r = SplitMix64::new(1234567);
+        assert_eq!(r.next_u64(), 6457827717110365317);
+        assert_eq!(r.next_u64(), 3203168211198807973);
     }
 }
