@@ -4,6 +4,7 @@ use crate::empirical::{self, Inputs, KMH_M_S};
 use crate::{dambreak, rigid_tire, runner, still_water, Error};
 use clap::{Parser, Subcommand};
 use roadgrip_plot::{Chart, Series};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::hydro::{EmpiricalSpeed, Hydro, SolverRecord};
 use roadgrip_state::provenance::{InputFile, ProvenanceBuilder};
 use roadgrip_state::summary::Summary;
@@ -165,16 +166,6 @@ fn quantity(text: &str, dim: Dimension, field: &str) -> Result<f64, Error> {
 
 fn opt_quantity(text: &Option<String>, dim: Dimension, field: &str) -> Result<Option<f64>, Error> {
     text.as_deref().map(|t| quantity(t, dim, field)).transpose()
-}
-
-fn create_dir(out: &Path) -> Result<(), Error> {
-    std::fs::create_dir_all(out).map_err(|source| {
-        Error::State(roadgrip_state::StateError::Io {
-            path: out.to_path_buf(),
-            action: "create directory",
-            source,
-        })
-    })
 }
 
 fn outcome_of(rec: &SolverRecord) -> RunOutcome {

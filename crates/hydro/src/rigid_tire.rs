@@ -27,6 +27,7 @@ use crate::tire_body::TireBody;
 use crate::tire_surface::TireShape;
 use crate::{footprint_body, Error};
 use roadgrip_plot::{Chart, FieldImage, Series};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::hydro::{Hydro, SolverRecord, SpeedPoint};
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
@@ -332,13 +333,7 @@ pub fn fit_lift(points: &[SpeedPoint], area: f64) -> (f64, f64) {
 /// patch image and the `hydro` state.
 pub fn run_to_dir(cfg: &Config, out: &Path, prov: &ProvenanceBuilder) -> Result<Summary, Error> {
     let body = cfg.validate()?;
-    std::fs::create_dir_all(out).map_err(|source| {
-        Error::State(roadgrip_state::StateError::Io {
-            path: out.to_path_buf(),
-            action: "create directory",
-            source,
-        })
-    })?;
+    create_dir(out)?;
     let area = body.footprint_area;
     let (load_n, pressure_pa) = (body.load_n, body.inflation_pa);
     let placed = Placed::new(body, cfg.water_depth, cfg.cell)?;

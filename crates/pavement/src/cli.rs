@@ -19,6 +19,7 @@ use crate::texture;
 use crate::voxelmesh::voxel_mesh;
 use crate::Error;
 use clap::{ArgGroup, Parser};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::surface::Surface;
@@ -251,11 +252,7 @@ fn ct_surface(
     let heights = s.heights();
     let metrics = texture::metrics(&heights, s.nx, s.ny, voxel);
     let mesh = voxel_mesh(&s, args.coarsen);
-    std::fs::create_dir_all(&args.out).map_err(|source| StateError::Io {
-        path: args.out.clone(),
-        action: "create",
-        source,
-    })?;
+    create_dir(&args.out)?;
     mesh.write(&args.out.join("voxels.vtu"))?;
     summary.num("ct_slices", s.nz as f64, "-").num(
         "voxel_mesh_cells",

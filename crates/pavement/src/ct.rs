@@ -17,7 +17,7 @@ use crate::rng::Rng;
 use crate::specimen::{Phase, Specimen};
 use crate::Error;
 use rayon::prelude::*;
-use roadgrip_state::atomic::write_atomic;
+use roadgrip_state::atomic::{create_dir, write_atomic};
 use roadgrip_state::StateError;
 use std::path::{Path, PathBuf};
 
@@ -28,11 +28,7 @@ pub const NOISE: f64 = 8.0;
 
 /// Write the CT stack of `s` into `dir`; returns the number of slices.
 pub fn write_stack(s: &Specimen, dir: &Path, seed: u64) -> Result<usize, Error> {
-    std::fs::create_dir_all(dir).map_err(|source| StateError::Io {
-        path: dir.to_path_buf(),
-        action: "create",
-        source,
-    })?;
+    create_dir(dir)?;
     let (nx, ny, nz) = (s.nx, s.ny, s.nz);
     let w = [1.0 / 16.0, 14.0 / 16.0, 1.0 / 16.0];
     (0..nz)

@@ -6,10 +6,11 @@ use crate::psd::row_psd;
 use crate::Error;
 use roadgrip_fem::vtu::{CellType, DataArray, UnstructuredGrid};
 use roadgrip_plot::{Chart, FieldImage, Series};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::surface::Surface;
 use roadgrip_state::table::Table;
-use roadgrip_state::{write_document, Document, Provenance, StateError};
+use roadgrip_state::{write_document, Document, Provenance};
 use std::path::Path;
 
 /// Most points written to `surface.vtu`; larger fields are subsampled (every s-th node).
@@ -39,11 +40,7 @@ pub fn write_all(
     prov: Provenance,
     summary: &Summary,
 ) -> Result<(), Error> {
-    std::fs::create_dir_all(dir).map_err(|source| StateError::Io {
-        path: dir.to_path_buf(),
-        action: "create",
-        source,
-    })?;
+    create_dir(dir)?;
     write_document(
         &dir.join("surface.ron"),
         &Document::new(surface.clone(), prov),

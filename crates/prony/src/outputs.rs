@@ -4,7 +4,7 @@
 use crate::cards;
 use crate::fit::Fit;
 use crate::points::Points;
-use roadgrip_state::atomic::write_atomic;
+use roadgrip_state::atomic::{create_dir, write_atomic};
 use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced};
 use roadgrip_state::provenance::Provenance;
 use roadgrip_state::summary::Summary;
@@ -162,11 +162,7 @@ pub fn write_all(
         ("shift_factors.csv", shift_table(fit).to_csv()),
         ("summary.csv", summary.to_csv()),
     ];
-    std::fs::create_dir_all(dir).map_err(|source| StateError::Io {
-        path: dir.to_path_buf(),
-        action: "create the directory",
-        source,
-    })?;
+    create_dir(dir)?;
     std::thread::scope(|scope| {
         let state = scope.spawn(|| write_document(&dir.join("material.ron"), &doc));
         let others: Vec<_> = texts

@@ -12,6 +12,7 @@ use crate::problem::{Rolling, Rubber};
 use crate::steady::{figures, free_rolling, move_point, roll_up, PointFigures, Solver};
 use roadgrip_fem::material::{NeoHooke, Viscoelastic};
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -296,11 +297,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     for w in &inp.warnings {
         eprintln!("tire-roll: warning: {w}");
     }
-    std::fs::create_dir_all(out).map_err(|source| StateError::Io {
-        path: out.to_path_buf(),
-        action: "create",
-        source,
-    })?;
+    create_dir(out)?;
     let fp = &inp.footprint;
     let rubber0 = NeoHooke {
         g: fp.rubber_shear_modulus_pa,

@@ -1,7 +1,8 @@
 //! Atomic file writes: write `NAME.tmp-PID` beside the target, flush it to disk and rename it
 //! over the target. A run interrupted at any moment leaves either the old file or the new one,
 //! never half of one; the temporary files of writes in progress are registered, so that a run
-//! stopped at once by a second interrupt removes them ([`abandon_pending_writes`]).
+//! stopped at once by a second interrupt removes them ([`abandon_pending_writes`]). The
+//! directories they go in are made by [`create_dir`].
 
 use crate::StateError;
 use std::fs;
@@ -28,6 +29,16 @@ pub(crate) fn abandon_pending_writes() {
     std::mem::forget(guard);
 }
 
+/// Create the directory `dir` and its parents (nothing to do when it exists); the error
+/// names the directory.
+pub fn create_dir(dir: &Path) -> Result<(), StateError> {
+    fs::create_dir_all(dir).map_err(|source| StateError::Io {
+        path: dir.to_path_buf(),
+        action: "create the directory",
+        source,
+    })
+}
+
 /// Write `bytes` to `path` atomically, creating the parent directory if it is missing.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StateError> {
     let io = |action: &'static str, p: &Path| {
@@ -39,7 +50,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), StateError> {
         }
     };
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        fs::create_dir_all(dir).map_err(io("create the directory", dir))?;
+        create_dir(dir)?;
     }
     let tmp = temporary_name(path);
     let file = {

@@ -6,6 +6,7 @@
 //! taken over with a note on stderr. A directory the lock created and the run left empty (a
 //! run refused on its inputs) is removed with the lock.
 
+use crate::atomic::create_dir;
 use crate::StateError;
 use std::fs;
 use std::io::Write;
@@ -31,11 +32,7 @@ impl OutputLock {
     /// when another run is writing there.
     pub fn acquire(dir: &Path, program: &str) -> Result<Self, StateError> {
         let created = (!dir.exists()).then(|| dir.to_path_buf());
-        fs::create_dir_all(dir).map_err(|source| StateError::Io {
-            path: dir.to_path_buf(),
-            action: "create the directory",
-            source,
-        })?;
+        create_dir(dir)?;
         let path = dir.join(LOCK_FILE);
         for _ in 0..2 {
             match fs::OpenOptions::new()

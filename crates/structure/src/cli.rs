@@ -20,6 +20,7 @@ use roadgrip_fem::solid::NeoHooke;
 use roadgrip_fem::sparse::DirectSolver;
 use roadgrip_mechanics::newton::{Options, Ordering, Tangent};
 use roadgrip_mechanics::tire::{layer_kind, TireMaterials, TireModel};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -424,14 +425,6 @@ fn options(c: &CaseArgs) -> Options {
         verbose: c.verbose,
         ..Options::default()
     }
-}
-
-fn create_dir(out: &Path) -> Result<(), StateError> {
-    std::fs::create_dir_all(out).map_err(|source| StateError::Io {
-        path: out.to_path_buf(),
-        action: "create",
-        source,
-    })
 }
 
 /// The tire mesh a run used, written beside its footprint.

@@ -10,6 +10,7 @@ use crate::boundary::Condition;
 use crate::properties::RegionProperties;
 use crate::Error;
 use roadgrip_fem::axisym::STEFAN_BOLTZMANN;
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::tire_mesh::{Cell2d, TireMesh};
 use std::fmt::Write;
@@ -170,11 +171,7 @@ pub fn parse_dat(text: &str, n_nodes: usize) -> Result<Vec<f64>, Error> {
 
 /// Run `ccx` on `deck` in `dir` as job `job`; the nodal temperatures and the wall time (s).
 pub fn run(deck: &str, dir: &Path, job: &str, n_nodes: usize) -> Result<(Vec<f64>, f64), Error> {
-    std::fs::create_dir_all(dir).map_err(|source| roadgrip_state::StateError::Io {
-        path: dir.to_path_buf(),
-        action: "create",
-        source,
-    })?;
+    create_dir(dir)?;
     let inp = dir.join(format!("{job}.inp"));
     roadgrip_state::atomic::write_atomic(&inp, deck.as_bytes())?;
     let started = Instant::now();

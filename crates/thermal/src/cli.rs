@@ -9,6 +9,7 @@ use crate::steady::{self, LinearSystem, SteadyOptions};
 use crate::transient::{self, TransientOptions};
 use crate::{ccx, output, sources, Error, ABSOLUTE_ZERO_C};
 use clap::Parser;
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::material::Material;
 use roadgrip_state::operating::{Operating, CONTAINED_AIR_RISE_K};
@@ -330,11 +331,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
     };
     let initial = temperature(&args.initial, "--initial", su.env.ambient_c)?;
     let out = &args.out;
-    std::fs::create_dir_all(out).map_err(|source| StateError::Io {
-        path: out.clone(),
-        action: "create",
-        source,
-    })?;
+    create_dir(out)?;
     if args.write_ccx {
         let deck = ccx::deck(
             &su.mesh,

@@ -7,7 +7,7 @@ use crate::export_inp::{inp_2d, inp_3d, Inflation, Rubber};
 use crate::mesh::{build, revolve_section, section_report, MeshReport, RevolveOptions};
 use crate::presets::{parse_spec, preset};
 use crate::{export_vtu, import, Error};
-use roadgrip_state::atomic::write_atomic;
+use roadgrip_state::atomic::{create_dir, write_atomic};
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
@@ -184,11 +184,7 @@ fn write_all(
     prov: &ProvenanceBuilder,
 ) -> Result<Summary, Error> {
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-mesh")?;
-    std::fs::create_dir_all(out).map_err(|source| StateError::Io {
-        path: out.to_path_buf(),
-        action: "create",
-        source,
-    })?;
+    create_dir(out)?;
     let doc = Document::new(mesh.clone(), prov.finish(RunOutcome::Completed));
     let ((a, b), (c, d)) = rayon::join(
         || {

@@ -26,6 +26,7 @@ use crate::ChainError;
 use file::SlurmResources;
 use plan::Plan;
 use record::{StudyCase, StudyRecord};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::{read_document, write_document, Document, RunOutcome, StateError};
 use std::path::{Path, PathBuf};
@@ -74,11 +75,7 @@ pub fn sweep(opts: &SweepOptions) -> Result<SweepOutcome, ChainError> {
         });
     }
     let dir = &opts.out;
-    std::fs::create_dir_all(dir).map_err(|source| StateError::Io {
-        path: dir.clone(),
-        action: "create the study directory",
-        source,
-    })?;
+    create_dir(dir)?;
     let lock_path = dir.join(".sweep.lock");
     let lock = std::fs::File::create(&lock_path).map_err(|source| StateError::Io {
         path: lock_path.clone(),
