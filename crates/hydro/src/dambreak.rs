@@ -6,15 +6,15 @@ use crate::fluid::{Fluid, Params};
 use crate::grid::{Grid, Side};
 use crate::runner;
 use roadgrip_state::hydro::SolverRecord;
+use roadgrip_state::table::uncommented_lines;
 
 /// Martin & Moyce (1952) surge-front positions, n^2 = 2 (`data/hydro/martin_moyce_1952.csv`).
 pub const MARTIN_MOYCE_CSV: &str = include_str!("../../../data/hydro/martin_moyce_1952.csv");
 
 /// The experiment's (T, Z) points.
 pub fn martin_moyce() -> Vec<(f64, f64)> {
-    MARTIN_MOYCE_CSV
-        .lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with('T'))
+    uncommented_lines(MARTIN_MOYCE_CSV)
+        .filter(|l| !l.starts_with('T'))
         .filter_map(|l| {
             let mut it = l.split(',').map(|s| s.trim().parse::<f64>());
             match (it.next(), it.next()) {
@@ -43,7 +43,7 @@ pub fn interfoam_front(
     z_column: &str,
 ) -> std::result::Result<Vec<(f64, f64)>, crate::Error> {
     let bad = |what: String| crate::Error::input("interFoam front CSV", what);
-    let mut lines = csv.lines().filter(|l| !l.starts_with('#'));
+    let mut lines = uncommented_lines(csv);
     let head: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
     let col = |name: &str| {
         head.iter()

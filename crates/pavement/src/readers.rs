@@ -10,6 +10,7 @@
 //! `0,25 1,5`) are read as decimal marks. A non-numeric or non-finite value, a ragged row, an
 //! irregular spacing or a height beyond [`MAX_HEIGHT_MM`] is refused with the file and line.
 
+use roadgrip_state::table::is_comment;
 use roadgrip_state::StateError;
 use std::path::Path;
 
@@ -108,7 +109,7 @@ fn numeric_rows(
         .lines()
         .enumerate()
         .map(|(n, l)| (n + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
+        .filter(|(_, l)| !l.is_empty() && !is_comment(l))
         .collect();
     let is_header = |l: &str| {
         l.split(|c: char| c == ',' || c == ';' || c.is_whitespace())

@@ -12,6 +12,7 @@ use roadgrip_prony::csv_input::{read_isotherms, ReadOptions};
 use roadgrip_prony::fit::fit;
 use roadgrip_prony::outputs::{master_curve, material, model_curve};
 use roadgrip_prony::synth::{synthetic_csv, SynthArgs};
+use roadgrip_state::table::uncommented_lines;
 use std::time::Instant;
 
 /// Peak resident set size of this process, kB (Linux /proc; 0 elsewhere).
@@ -70,7 +71,7 @@ fn main() {
 fn bench(dir: &std::path::Path, name: &str, text: &str, header_rows: usize, what: &str) {
     let input = dir.join(name);
     std::fs::write(&input, text).expect("write the input");
-    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - header_rows;
+    let rows = uncommented_lines(text).count() - header_rows;
     let out = dir.join("out");
     let args = Args::try_parse_from([
         "prony-fit",

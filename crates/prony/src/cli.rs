@@ -13,6 +13,7 @@ use crate::synth::{synthetic_csv, SynthArgs};
 use crate::synth_dma::{dma_csv, SynthDmaArgs};
 use crate::wlf_fit::C2_RANGE_K;
 use roadgrip_state::summary::Summary;
+use roadgrip_state::table::uncommented_lines;
 use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_state::StateError;
 use std::path::{Path, PathBuf};
@@ -302,7 +303,7 @@ fn synth_dma(s: &SynthDmaArgs) -> Result<Summary, Error> {
 fn write_synthetic(out: &Path, text: &str, header_rows: usize) -> Result<Summary, Error> {
     roadgrip_state::atomic::write_atomic(out, text.as_bytes())?;
     let mut summary = Summary::new();
-    let rows = text.lines().filter(|l| !l.starts_with('#')).count() - header_rows;
+    let rows = uncommented_lines(text).count() - header_rows;
     summary.num("n_points", rows as f64, "-");
     Ok(summary)
 }

@@ -4,6 +4,8 @@
 //! cells in double quotes (`""` inside is one quote), trailing empty cells, and blank lines
 //! (also lines of separators only). Lines starting with `#` are comments.
 
+use roadgrip_state::table::is_comment;
+
 /// How the cells of one file are separated and how its numbers are written.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Dialect {
@@ -75,7 +77,7 @@ pub fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     text.lines().enumerate().filter_map(|(i, l)| {
         let t = l.trim();
         let blank = t.chars().all(|c| matches!(c, ',' | ';' | '\t' | '"' | ' '));
-        (!blank && !t.starts_with('#')).then_some((i + 1, l))
+        (!blank && !is_comment(t)).then_some((i + 1, l))
     })
 }
 

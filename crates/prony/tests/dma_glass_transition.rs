@@ -12,6 +12,7 @@ use common::{fit, scratch, write};
 use roadgrip_prony::fit::default_max_terms;
 use roadgrip_prony::synth_dma::{dma_csv, SEED};
 use roadgrip_prony::wlf_fit::{C1_RANGE, C2_RANGE_K};
+use roadgrip_state::table::uncommented_lines;
 use std::f64::consts::TAU;
 
 const FILE: &str =
@@ -72,8 +73,7 @@ impl Card {
 
 /// (f Hz, E' Pa, E'' Pa, T C) of the committed file, read here without the stage's reader.
 fn measured() -> Vec<[f64; 4]> {
-    FILE.lines()
-        .filter(|l| !l.starts_with('#'))
+    uncommented_lines(FILE)
         .skip(2)
         .map(|l| {
             let c: Vec<f64> = l.split(',').map(|v| v.parse().unwrap()).collect();

@@ -7,6 +7,7 @@ mod common;
 use common::{fit, scratch, synthetic};
 use roadgrip_prony::synth::{SynthArgs, SYNTH_WLF, TABLE_2_1, TABLE_2_1_G_INF};
 use roadgrip_state::material::{Material, PronyTerm, Wlf};
+use roadgrip_state::table::is_comment;
 
 /// (G', G'') of Table 2.1 at reduced angular frequency w.
 fn truth(w: f64) -> (f64, f64) {
@@ -232,7 +233,7 @@ fn test_tensile_moduli_convert_to_shear() {
                 let e = |s: &str| s.parse::<f64>().unwrap() * 2.9;
                 text.push_str(&format!("{},{},{:e},{:e}\n", c[0], c[1], e(c[2]), e(c[3])));
             }
-            Err(_) if line.starts_with('#') => {}
+            Err(_) if is_comment(line) => {}
             Err(_) => text.push_str("temperature_c,frequency_hz,storage_pa,loss_pa\n"),
         }
     }

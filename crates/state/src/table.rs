@@ -1,4 +1,5 @@
-//! Plain CSV tables (a header row, then numeric rows) written atomically, for spreadsheets.
+//! Plain CSV tables (a header row, then numeric rows) written atomically, for spreadsheets, and
+//! the comment lines (`#` first) of the CSV files the stages read.
 
 use crate::atomic::write_atomic;
 use crate::summary::csv_field;
@@ -59,4 +60,14 @@ impl Table {
     pub fn write(&self, path: &Path) -> Result<(), StateError> {
         write_atomic(path, self.to_csv().as_bytes())
     }
+}
+
+/// Whether `line` is a comment of a CSV file (`#` as its first character).
+pub fn is_comment(line: &str) -> bool {
+    line.starts_with('#')
+}
+
+/// The lines of `text` that are not comments ([`is_comment`]).
+pub fn uncommented_lines(text: &str) -> impl Iterator<Item = &str> {
+    text.lines().filter(|l| !is_comment(l))
 }

@@ -3,6 +3,7 @@
 #![allow(dead_code)] // each test file uses part of it
 
 use roadgrip_state::material::{FitReport, Material, PronyTerm, Sourced, Wlf};
+use roadgrip_state::table::is_comment;
 
 fn sourced(value: f64) -> Sourced {
     Sourced {
@@ -53,14 +54,14 @@ pub fn piarc_rubber() -> Material {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let g_inf = text
         .lines()
-        .filter(|l| l.starts_with('#'))
+        .filter(|l| is_comment(l))
         .find_map(|l| l.split("g_inf = ").nth(1))
         .and_then(|s| s.split_whitespace().next())
         .and_then(|s| s.parse::<f64>().ok())
         .unwrap_or_else(|| panic!("{path}: no 'g_inf = <Pa>' in the header"));
     let terms: Vec<(f64, f64)> = text
         .lines()
-        .filter(|l| !l.starts_with('#') && !l.starts_with("g_k"))
+        .filter(|l| !is_comment(l) && !l.starts_with("g_k"))
         .filter(|l| !l.trim().is_empty())
         .map(|l| {
             let mut c = l.split(',').map(|v| v.trim().parse::<f64>().unwrap());
