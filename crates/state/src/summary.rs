@@ -1,5 +1,7 @@
 //! `summary.csv`: the headline results of a stage as rows `quantity,value,unit`, so that
-//! spreadsheets and scripts read results without parsing RON.
+//! spreadsheets and scripts read results without parsing RON. Units are spelt with powers as
+//! `^` (`m^2`, `m^3`, `W/(m^2 K)`), and `-` marks a number without a unit (a count, a ratio) or a
+//! text.
 
 use crate::atomic::write_atomic;
 use crate::StateError;

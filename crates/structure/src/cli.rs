@@ -537,7 +537,7 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
     let mut s = Summary::new();
     s.num("footprint_length", 1e3 * last.length_m, "mm")
         .num("footprint_width", 1e3 * last.width_m, "mm")
-        .num("contact_area", last.area_m2, "m2")
+        .num("contact_area", last.area_m2, "m^2")
         .num("mean_contact_pressure", last.mean_pressure_pa / 1e3, "kPa")
         .num("peak_contact_pressure", last.peak_pressure_pa / 1e3, "kPa")
         .num("deflection", 1e3 * last.deflection_m, "mm")
@@ -546,13 +546,13 @@ fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Er
         .num("wheel_load", last.load_n, "N")
         .num("inflation_pressure", r.pressure / 1e3, "kPa")
         .num("rubber_shear_modulus", r.rubber.g / 1e6, "MPa")
-        .num("unknowns", tm.model.n_dofs() as f64, "")
+        .num("unknowns", tm.model.n_dofs() as f64, "-")
         .num(
             "newton_iterations",
             res.steps.iter().map(|s| s.1.iterations).sum::<usize>() as f64,
-            "",
+            "-",
         )
-        .num("factorisations", t.factorisations as f64, "")
+        .num("factorisations", t.factorisations as f64, "-")
         .num(
             "time_per_factorisation",
             if t.factorisations > 0 {

@@ -692,7 +692,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
     }
     s.num("factorisations", sys.factorisations as f64, "-");
     s.num("contact_fraction", su.coefficients.contact_fraction, "-");
-    s.num("h_tread_air", su.coefficients.tread_air, "W/m2K");
+    s.num("h_tread_air", su.coefficients.tread_air, "W/(m^2 K)");
     s.num("solve_time", solve_s, "s");
     s.write(&out.join("summary.csv"))?;
     if let Some(t) = interrupted_at {

@@ -235,10 +235,10 @@ fn write_all(
     } else {
         report.volume_smooth_m3
     };
-    s.num("volume_rubber", v, "m3");
-    s.num("volume_faceted_exact", report.volume_faceted_m3, "m3");
-    s.num("volume_revolution_smooth", report.volume_smooth_m3, "m3");
-    s.num("section_area", report.section_area_m2, "m2");
+    s.num("volume_rubber", v, "m^3");
+    s.num("volume_faceted_exact", report.volume_faceted_m3, "m^3");
+    s.num("volume_revolution_smooth", report.volume_smooth_m3, "m^3");
+    s.num("section_area", report.section_area_m2, "m^2");
     s.num("mass_rubber", v * rubber.density_kg_m3, "kg");
     s.num("smallest_segment", report.smallest_segment_deg, "deg");
     s.num("largest_segment", report.largest_segment_deg, "deg");
