@@ -2,6 +2,7 @@
 //! grids of parameter values mapped to space (blocks, annular sectors).
 
 use crate::model::Face;
+use roadgrip_fem::shape::Hex8;
 
 /// A structured grid of (ni x nj x nk) hexahedra.
 #[derive(Debug, Clone, PartialEq)]
@@ -97,7 +98,8 @@ impl Grid {
         i + self.ni * (j + self.nj * k)
     }
 
-    /// The boundary faces of a side with outward normals.
+    /// The boundary faces of a side with outward normals (the hexahedron faces S1..S6 of
+    /// [`Hex8::FACES`] on the sides k min, k max, j min, i max, j max, i min).
     pub fn faces(&self, side: Side) -> Vec<Face> {
         let (ni, nj, nk) = (self.ni, self.nj, self.nk);
         let mut out = Vec::new();
@@ -106,37 +108,37 @@ impl Grid {
                 (0..nj)
                     .flat_map(|j| (0..ni).map(move |i| (i, j, 0)))
                     .collect(),
-                [0, 3, 2, 1],
+                Hex8::FACES[0],
             ),
             Side::KMax => (
                 (0..nj)
                     .flat_map(|j| (0..ni).map(move |i| (i, j, nk - 1)))
                     .collect(),
-                [4, 5, 6, 7],
+                Hex8::FACES[1],
             ),
             Side::JMin => (
                 (0..nk)
                     .flat_map(|k| (0..ni).map(move |i| (i, 0, k)))
                     .collect(),
-                [0, 1, 5, 4],
+                Hex8::FACES[2],
             ),
             Side::IMax => (
                 (0..nk)
                     .flat_map(|k| (0..nj).map(move |j| (ni - 1, j, k)))
                     .collect(),
-                [1, 2, 6, 5],
+                Hex8::FACES[3],
             ),
             Side::JMax => (
                 (0..nk)
                     .flat_map(|k| (0..ni).map(move |i| (i, nj - 1, k)))
                     .collect(),
-                [2, 3, 7, 6],
+                Hex8::FACES[4],
             ),
             Side::IMin => (
                 (0..nk)
                     .flat_map(|k| (0..nj).map(move |j| (0, j, k)))
                     .collect(),
-                [3, 0, 4, 7],
+                Hex8::FACES[5],
             ),
         };
         for (i, j, k) in range {

@@ -6,6 +6,7 @@
 
 use crate::contact::{Friction, PenaltyLaw};
 use crate::road::Road;
+use roadgrip_fem::shape::{Hex8, Wedge6};
 use roadgrip_fem::solid::{FibreLayer, NeoHooke, Volumetric};
 
 /// A rubber element: its nodes (Abaqus order) and material index.
@@ -241,34 +242,20 @@ pub fn tributary_areas(nodes: &[[f64; 3]], faces: &[Face], of: &[u32]) -> Vec<f6
         .collect()
 }
 
-/// Local nodes of the hexahedron faces S1..S6 (Abaqus numbering), ordered so that the right-hand
-/// normal points out of the element (the reverse of the Abaqus listing, whose normal points in).
-pub const HEX_FACES: [[usize; 4]; 6] = [
-    [0, 3, 2, 1],
-    [4, 5, 6, 7],
-    [0, 1, 5, 4],
-    [1, 2, 6, 5],
-    [2, 3, 7, 6],
-    [3, 0, 4, 7],
-];
-
-/// Wedge faces S1..S5 with outward normals: two triangles, then three quads.
-pub const WEDGE_TRI_FACES: [[usize; 3]; 2] = [[0, 2, 1], [3, 4, 5]];
-pub const WEDGE_QUAD_FACES: [[usize; 4]; 3] = [[0, 1, 4, 3], [1, 2, 5, 4], [2, 0, 3, 5]];
-
 impl Solid {
-    /// Face `s` (1-based, Abaqus S1..S6) with outward ordering.
+    /// Face `s` (1-based, Abaqus S1..S6) with outward ordering ([`Hex8::FACES`],
+    /// [`Wedge6::TRI_FACES`], [`Wedge6::QUAD_FACES`]).
     pub fn face(&self, s: u8) -> Option<Face> {
         let s = s as usize;
         match self {
             Solid::Hex(n) if (1..=6).contains(&s) => {
-                Some(Face::Quad(HEX_FACES[s - 1].map(|i| n[i])))
+                Some(Face::Quad(Hex8::FACES[s - 1].map(|i| n[i])))
             }
             Solid::Wedge(n) if (1..=2).contains(&s) => {
-                Some(Face::Tri(WEDGE_TRI_FACES[s - 1].map(|i| n[i])))
+                Some(Face::Tri(Wedge6::TRI_FACES[s - 1].map(|i| n[i])))
             }
             Solid::Wedge(n) if (3..=5).contains(&s) => {
-                Some(Face::Quad(WEDGE_QUAD_FACES[s - 3].map(|i| n[i])))
+                Some(Face::Quad(Wedge6::QUAD_FACES[s - 3].map(|i| n[i])))
             }
             _ => None,
         }

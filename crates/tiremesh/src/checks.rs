@@ -205,21 +205,8 @@ pub fn check_rebar_hosts(m2: &Mesh2d, m3: Option<&Mesh3d>) -> Result<(), Error> 
         let mut faces = HashSet::new();
         for c in &m.cells {
             let quads: Vec<[u32; 4]> = match c {
-                Cell3d::Hex(h) => [
-                    [0, 1, 2, 3],
-                    [4, 7, 6, 5],
-                    [0, 4, 5, 1],
-                    [1, 5, 6, 2],
-                    [2, 6, 7, 3],
-                    [3, 7, 4, 0],
-                ]
-                .iter()
-                .map(|f| f.map(|k| h[k]))
-                .collect(),
-                Cell3d::Wedge(w) => [[0, 3, 4, 1], [1, 4, 5, 2], [2, 5, 3, 0]]
-                    .iter()
-                    .map(|f| f.map(|k| w[k]))
-                    .collect(),
+                Cell3d::Hex(h) => Hex8::FACES.iter().map(|f| f.map(|k| h[k])).collect(),
+                Cell3d::Wedge(w) => Wedge6::QUAD_FACES.iter().map(|f| f.map(|k| w[k])).collect(),
             };
             for mut q in quads {
                 q.sort_unstable();

@@ -8,6 +8,7 @@
 //! positive Jacobian in (r, z) gives a hex (nodes 1-4 at theta_k, 5-8 at theta_k+1) with
 //! positive Jacobian; a 2D edge S_f becomes the hex/wedge face S_(f+2).
 
+use roadgrip_fem::shape::{Hex8, Wedge6};
 use roadgrip_state::tire_mesh::{Cell2d, Cell3d, FaceSet, Mesh2d, Mesh3d, NodeSet};
 use std::collections::HashMap;
 use std::f64::consts::TAU;
@@ -121,28 +122,13 @@ pub fn with_lateral_grooves(angles: &[f64], count: u32, half: f64) -> (Vec<f64>,
     (out, inside)
 }
 
-/// Local face node indices (0-based) of Abaqus C3D8 faces S1..S6 and C3D6 faces S1..S5.
-pub const HEX_FACES: [&[usize]; 6] = [
-    &[0, 1, 2, 3],
-    &[4, 7, 6, 5],
-    &[0, 4, 5, 1],
-    &[1, 5, 6, 2],
-    &[2, 6, 7, 3],
-    &[3, 7, 4, 0],
-];
-pub const WEDGE_FACES: [&[usize]; 5] = [
-    &[0, 1, 2],
-    &[3, 5, 4],
-    &[0, 3, 4, 1],
-    &[1, 4, 5, 2],
-    &[2, 5, 3, 0],
-];
-
-/// Nodes of face `f` (1-based) of a 3D cell.
+/// Nodes of face `f` (1-based, Abaqus S1..S6 of C3D8, S1..S5 of C3D6) of a 3D cell.
 pub fn face_nodes(c: &Cell3d, f: u8) -> Vec<u32> {
+    let f = f as usize - 1;
     match c {
-        Cell3d::Hex(h) => HEX_FACES[f as usize - 1].iter().map(|&k| h[k]).collect(),
-        Cell3d::Wedge(w) => WEDGE_FACES[f as usize - 1].iter().map(|&k| w[k]).collect(),
+        Cell3d::Hex(h) => Hex8::FACES[f].iter().map(|&k| h[k]).collect(),
+        Cell3d::Wedge(w) if f < 2 => Wedge6::TRI_FACES[f].iter().map(|&k| w[k]).collect(),
+        Cell3d::Wedge(w) => Wedge6::QUAD_FACES[f - 2].iter().map(|&k| w[k]).collect(),
     }
 }
 

@@ -126,8 +126,34 @@ pub fn min_jacobian<E: Reference<N, D>, const N: usize, const D: usize>(x: &[[f6
 #[cfg(test)]
 pub(crate) mod checks {
     //! Checks every reference element must pass: partition of unity, Kronecker delta at the
-    //! nodes, derivatives matching finite differences, Gauss weights summing to the volume.
+    //! nodes, derivatives matching finite differences, Gauss weights summing to the volume;
+    //! and that a face table's normals point out of a 3D element.
     use super::*;
+
+    /// Face `face` (local nodes) of the element with nodes `nodes` has its right-hand normal
+    /// (first edge x last edge) pointing away from the element's centroid.
+    pub fn outward(nodes: &[[f64; 3]], face: &[usize]) {
+        let centroid = |ids: &mut dyn Iterator<Item = [f64; 3]>| {
+            let (mut c, mut n) = ([0.0; 3], 0.0);
+            for p in ids {
+                (0..3).for_each(|k| c[k] += p[k]);
+                n += 1.0;
+            }
+            c.map(|x| x / n)
+        };
+        let c = centroid(&mut nodes.iter().copied());
+        let fc = centroid(&mut face.iter().map(|&a| nodes[a]));
+        let p = |i: usize| nodes[face[i]];
+        let e1: [f64; 3] = std::array::from_fn(|k| p(1)[k] - p(0)[k]);
+        let e2: [f64; 3] = std::array::from_fn(|k| p(face.len() - 1)[k] - p(0)[k]);
+        let n = [
+            e1[1] * e2[2] - e1[2] * e2[1],
+            e1[2] * e2[0] - e1[0] * e2[2],
+            e1[0] * e2[1] - e1[1] * e2[0],
+        ];
+        let d: f64 = (0..3).map(|k| n[k] * (fc[k] - c[k])).sum();
+        assert!(d > 0.0, "face {face:?} points into the element");
+    }
 
     pub fn check<E: Reference<N, D>, const N: usize, const D: usize>(volume: f64) {
         let probe: [f64; D] = std::array::from_fn(|i| 0.1 + 0.07 * i as f64);

@@ -31,6 +31,14 @@ static GAUSS: [([f64; 3], f64); 6] = [
 /// The one-point rule at the centroid.
 pub static CENTRE: [([f64; 3], f64); 1] = [([1.0 / 3.0, 1.0 / 3.0, 0.0], 1.0)];
 
+impl Wedge6 {
+    /// Local nodes of the triangular faces S1, S2 (Abaqus C3D6 face numbering), ordered so that
+    /// the right-hand normal points out of the element (as [`super::Hex8::FACES`]).
+    pub const TRI_FACES: [[usize; 3]; 2] = [[0, 2, 1], [3, 4, 5]];
+    /// Local nodes of the quadrilateral faces S3..S5, outward as the triangles.
+    pub const QUAD_FACES: [[usize; 4]; 3] = [[0, 1, 4, 3], [1, 2, 5, 4], [2, 0, 3, 5]];
+}
+
 impl Reference<6, 3> for Wedge6 {
     /// N = L_k (1 -+ zeta) / 2 with L = (1 - xi - eta, xi, eta).
     fn eval(xi: &[f64; 3]) -> ShapeEval<6, 3> {
@@ -61,5 +69,17 @@ mod tests {
     #[test]
     fn reference_checks() {
         super::super::checks::check::<super::Wedge6, 6, 3>(1.0);
+    }
+
+    #[test]
+    fn faces_point_out_of_the_element() {
+        use super::super::checks::outward;
+        use super::{Wedge6, NODES};
+        for f in &Wedge6::TRI_FACES {
+            outward(&NODES, f);
+        }
+        for f in &Wedge6::QUAD_FACES {
+            outward(&NODES, f);
+        }
     }
 }
