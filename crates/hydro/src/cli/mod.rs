@@ -1,0 +1,75 @@
+//! The `hydroplane` command line, shared by the `hydroplane` binary and `roadgrip hydroplane`:
+//! one module per subcommand (its arguments and its run), the files a run ends with in
+//! `report`, and here the dispatch and the quantity parsing they share.
+
+mod dambreak;
+mod empirical;
+mod report;
+mod rigid_tire;
+mod still_water;
+#[cfg(test)]
+mod tests;
+
+pub use dambreak::DamBreakArgs;
+pub use empirical::{empirical_inputs, empirical_to_dir, EmpiricalArgs};
+pub use rigid_tire::RigidTireArgs;
+pub use still_water::StillWaterArgs;
+
+use crate::Error;
+use clap::{Parser, Subcommand};
+use roadgrip_state::summary::Summary;
+use roadgrip_state::units::{parse_quantity, Dimension};
+
+#[derive(Parser, Debug, Clone)]
+#[command(
+    name = "hydroplane",
+    version,
+    about = "Hydroplaning: empirical speeds and the VOF water-film solver"
+)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Subcommand, Debug, Clone)]
+pub enum Command {
+    /// Empirical hydroplaning speeds (thesis 6.4) at one inflation pressure.
+    Empirical(EmpiricalArgs),
+    /// Collapse of a water column (width a, height 2a) vs Martin & Moyce (1952).
+    Dambreak(DamBreakArgs),
+    /// A tank of water at rest: hydrostatic pressure and spurious velocities.
+    StillWater(StillWaterArgs),
+    /// A rigid tire surface over a moving water film: lift, drag, lift-off speed.
+    RigidTire(RigidTireArgs),
+}
+
+/// Run the subcommand; returns its headline results (also written to `DIR/summary.csv`).
+pub fn run(args: &Args) -> Result<Summary, Error> {
+    let (out, program) = match &args.command {
+        Command::Empirical(a) => (&a.out, "hydroplane empirical"),
+        Command::Dambreak(a) => (&a.out, "hydroplane dambreak"),
+        Command::StillWater(a) => (&a.out, "hydroplane still-water"),
+        Command::RigidTire(a) => (&a.out, "hydroplane rigid-tire"),
+    };
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, program)?;
+    match &args.command {
+        Command::Empirical(a) => empirical::run_empirical(a),
+        Command::Dambreak(a) => dambreak::run_dambreak(a),
+        Command::StillWater(a) => still_water::run_still_water(a),
+        Command::RigidTire(a) => rigid_tire::run_rigid_tire(a),
+    }
+}
+
+/// A quantity of the command line in SI, an error naming `field` otherwise.
+pub(super) fn quantity(text: &str, dim: Dimension, field: &str) -> Result<f64, Error> {
+    parse_quantity(text, dim).map_err(|e| Error::input(field, e.to_string()))
+}
+
+/// An optional quantity ([`quantity`]).
+pub(super) fn opt_quantity(
+    text: &Option<String>,
+    dim: Dimension,
+    field: &str,
+) -> Result<Option<f64>, Error> {
+    text.as_deref().map(|t| quantity(t, dim, field)).transpose()
+}
