@@ -1,0 +1,150 @@
+//! The arguments of `tire-static` and `tire-static calibrate`, as text (the quantities are
+//! parsed where the case is resolved).
+
+use std::path::PathBuf;
+
+/// Thesis section 3.2.3: the footprint was held on the Fuji film for 2 min.
+pub const DEFAULT_LOADING_TIME: &str = "120s";
+/// Where the tire comes from and how it is loaded (shared by the run and `calibrate`).
+#[derive(Debug, Clone, clap::Args)]
+pub struct CaseArgs {
+    /// Tire specification (RON, `roadgrip.tire`); meshed by the mesher.
+    #[arg(long, conflicts_with_all = ["preset", "mesh"])]
+    pub tire: Option<PathBuf>,
+    /// Built-in tire (piarc-165r15, ...); meshed by the mesher.
+    #[arg(long, conflicts_with = "mesh")]
+    pub preset: Option<String>,
+    /// A prebuilt `tire-mesh` state (tire_mesh.ron with a 3D mesh).
+    #[arg(long)]
+    pub mesh: Option<PathBuf>,
+    /// Inflation pressure (e.g. 200kPa).
+    #[arg(long, default_value = "200kPa", allow_hyphen_values = true)]
+    pub pressure: String,
+    /// Rubber `material` state (prony-fit output); G(t) at the loading time and temperature.
+    #[arg(long)]
+    pub material: Option<PathBuf>,
+    /// How long the load is held (the relaxed rubber modulus G(t) is used), e.g. 120s.
+    #[arg(long, default_value = DEFAULT_LOADING_TIME, allow_hyphen_values = true)]
+    pub loading_time: String,
+    /// Tire temperature, e.g. 20C.
+    #[arg(long, default_value = "20C", allow_hyphen_values = true)]
+    pub temperature: String,
+    /// Young's modulus of the carcass ply cords (overrides the tire's), e.g. 13000MPa.
+    #[arg(long, allow_hyphen_values = true)]
+    pub e_ply: Option<String>,
+    /// Young's modulus of the belt cords (overrides the tire's), e.g. 193400MPa.
+    #[arg(long, allow_hyphen_values = true)]
+    pub e_belt: Option<String>,
+    /// Circumferential segments of the mesh built from --tire/--preset (the spec's by default).
+    #[arg(long)]
+    pub segments: Option<u32>,
+    /// Element size of the section mesh built from --tire/--preset, e.g. 6mm.
+    #[arg(long, allow_hyphen_values = true)]
+    pub element_size: Option<String>,
+    /// Arc around the contact meshed finely, degrees (the spec's by default).
+    #[arg(long, allow_hyphen_values = true)]
+    pub contact_arc_deg: Option<f64>,
+    /// Segments in that arc (the spec's by default).
+    #[arg(long)]
+    pub contact_segments: Option<u32>,
+    /// Output directory (required).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print Newton's progress.
+    #[arg(long)]
+    pub verbose: bool,
+    /// Factorise the consistent (unsymmetric) tangent with LU instead of Cholesky.
+    #[arg(long)]
+    pub lu: bool,
+}
+
+impl CaseArgs {
+    /// The defaults of the command line for a prebuilt mesh written into `out`.
+    pub fn for_mesh(mesh: PathBuf, out: PathBuf) -> Self {
+        CaseArgs {
+            mesh: Some(mesh),
+            ..Self::for_tire(None, None, out)
+        }
+    }
+
+    /// The defaults of the command line for a tire specification file or a preset (one of
+    /// them), meshed by the stage's mesher, written into `out`.
+    pub fn for_tire(tire: Option<PathBuf>, preset: Option<String>, out: PathBuf) -> Self {
+        CaseArgs {
+            tire,
+            preset,
+            mesh: None,
+            pressure: "200kPa".into(),
+            material: None,
+            loading_time: DEFAULT_LOADING_TIME.into(),
+            temperature: "20C".into(),
+            e_ply: None,
+            e_belt: None,
+            segments: None,
+            element_size: None,
+            contact_arc_deg: None,
+            contact_segments: None,
+            out: Some(out),
+            verbose: false,
+            lu: false,
+        }
+    }
+}
+
+#[derive(Debug, Clone, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct Args {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+/// The plain run.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Wheel loads, ascending (e.g. 1200,2000,3000,4000N).
+    #[arg(
+        long,
+        default_value = "1200,2000,3000,4000N",
+        allow_hyphen_values = true
+    )]
+    pub loads: String,
+}
+
+#[derive(Debug, Clone, clap::Subcommand)]
+pub enum Command {
+    /// Fit the carcass-ply and belt moduli to a measured footprint (thesis Table 3.2).
+    Calibrate(CalibrateArgs),
+}
+
+#[derive(Debug, Clone, clap::Args)]
+pub struct CalibrateArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Wheel load of the measurement.
+    #[arg(long, default_value = "4000N", allow_hyphen_values = true)]
+    pub load: String,
+    /// Measured footprint length.
+    #[arg(long, default_value = "160mm")]
+    pub length: String,
+    /// Measured footprint width.
+    #[arg(long, default_value = "106mm")]
+    pub width: String,
+    /// Carcass-ply moduli to try (default: the values of thesis Table 3.2).
+    #[arg(long, default_value = "2000,9800,13000MPa")]
+    pub ply_grid: String,
+    /// Belt moduli to try (default: a spread over the range of thesis Table 3.2).
+    #[arg(long, default_value = "8620,86200,193400MPa")]
+    pub belt_grid: String,
+    /// Widths of the tread's running surface (`geometry.tread_width_m`) to try, e.g.
+    /// 100,110,120mm; each is meshed anew (default: the spec's only).
+    #[arg(long, allow_hyphen_values = true)]
+    pub tread_width_grid: Option<String>,
+    /// Crown radii of the running surface (`geometry.tread_crown_radius_m`) to try, e.g.
+    /// 300,350,400mm (default: the spec's only).
+    #[arg(long, allow_hyphen_values = true)]
+    pub crown_radius_grid: Option<String>,
+}
