@@ -1,6 +1,7 @@
 //! roadgrip-fem: the finite-element machinery several stages share.
 
 pub mod axisym;
+pub mod inp;
 pub mod material;
 pub mod shape;
 pub mod solid;

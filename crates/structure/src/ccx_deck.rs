@@ -29,6 +29,7 @@
 //! Node `i` of the model is ccx node `i + 1`, solid `e` is element `e + 1`, membranes follow
 //! the solids.
 
+use roadgrip_fem::inp;
 use roadgrip_fem::shape::{Quad4, Reference};
 use roadgrip_fem::solid::tensor::{cross, norm};
 use roadgrip_fem::solid::{fibre_direction, surface_basis};
@@ -178,16 +179,6 @@ fn cord_axes(x0: &[[f64; 3]; 4], reference: &FibreReference, angle: f64) -> ([f6
 const CONTACT_CONTROLS: &str =
     "*CONTROLS, PARAMETERS=TIME INCREMENTATION\n12, 16, 9, 40, 15, 4, 0, 8\n";
 
-fn id_lines(s: &mut String, ids: impl Iterator<Item = u32>) {
-    for (k, i) in ids.enumerate() {
-        if k > 0 {
-            s.push_str(if k % 16 == 0 { ",\n" } else { ", " });
-        }
-        let _ = write!(s, "{i}");
-    }
-    s.push('\n');
-}
-
 fn boundary(s: &mut String, model: &Model, op_new: bool) {
     s.push_str(if op_new {
         "*BOUNDARY, OP=NEW\n"
@@ -236,38 +227,26 @@ pub fn write_deck(
         "*HEADING\nroadgrip structure: static footprint cross-check; units m, N, Pa\n** written by roadgrip-structure {}",
         env!("CARGO_PKG_VERSION")
     );
-    s.push_str("*NODE, NSET=NALL\n");
-    for (i, p) in model.nodes.iter().enumerate() {
-        let _ = writeln!(s, "{}, {:.12e}, {:.12e}, {:.12e}", i + 1, p[0], p[1], p[2]);
-    }
+    inp::nodes(&mut s, "NALL", 0, &model.nodes);
     for (ty, hex) in [(opts.hex_element.name(), true), ("C3D6", false)] {
-        let mut first = true;
-        for (e, sol) in model.solids.iter().enumerate() {
-            if matches!(sol, Solid::Hex(_)) != hex {
-                continue;
-            }
-            if first {
-                let _ = writeln!(s, "*ELEMENT, TYPE={ty}, ELSET=SOLIDS");
-                first = false;
-            }
-            let _ = write!(s, "{}", e + 1);
-            for n in sol.nodes() {
-                let _ = write!(s, ", {}", n + 1);
-            }
-            s.push('\n');
-        }
+        let solids = model.solids.iter().enumerate();
+        inp::elements(
+            &mut s,
+            &format!("TYPE={ty}, ELSET=SOLIDS"),
+            solids
+                .filter(|(_, sol)| matches!(sol, Solid::Hex(_)) == hex)
+                .map(|(e, sol)| (e, sol.nodes())),
+        );
     }
     // rubber
     for (m, mat) in model.materials.iter().enumerate() {
         let ids: Vec<u32> = (0..ns)
             .filter(|&e| model.solid_material[e as usize] as usize == m)
-            .map(|e| e + 1)
             .collect();
         if ids.is_empty() {
             continue;
         }
-        let _ = writeln!(s, "*ELSET, ELSET=RUBBER{m}");
-        id_lines(&mut s, ids.into_iter());
+        inp::element_set(&mut s, &format!("RUBBER{m}"), ids);
         let _ = writeln!(
             s,
             "*SOLID SECTION, ELSET=RUBBER{m}, MATERIAL=RUBBER{m}\n** G = {} Pa, K = {} Pa\n*MATERIAL, NAME=RUBBER{m}\n*HYPERELASTIC, NEO HOOKE\n{:.10e}, {:.10e}",
@@ -301,14 +280,14 @@ pub fn write_deck(
         let x0 = mb.nodes.map(|n| model.nodes[n as usize]);
         let (a0, n) = cord_axes(&x0, &model.fibre_reference, mb.angle_rad);
         let b = cross(&n, &a0);
-        let q = mb.nodes;
+        inp::elements(
+            &mut s,
+            &format!("TYPE=M3D4, ELSET=M{e}"),
+            [(e as usize - 1, &mb.nodes[..])],
+        );
         let _ = writeln!(
             s,
-            "*ELEMENT, TYPE=M3D4, ELSET=M{e}\n{e}, {}, {}, {}, {}\n*ORIENTATION, NAME=O{e}, SYSTEM=RECTANGULAR\n{:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}\n*MEMBRANE SECTION, ELSET=M{e}, MATERIAL=CORD{}, ORIENTATION=O{e}\n{t:.10e}",
-            q[0] + 1,
-            q[1] + 1,
-            q[2] + 1,
-            q[3] + 1,
+            "*ORIENTATION, NAME=O{e}, SYSTEM=RECTANGULAR\n{:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}\n*MEMBRANE SECTION, ELSET=M{e}, MATERIAL=CORD{}, ORIENTATION=O{e}\n{t:.10e}",
             a0[0],
             a0[1],
             a0[2],
@@ -332,7 +311,6 @@ pub fn write_deck(
         let pad = 0.25 * (hi[0] - lo[0]).max(hi[1] - lo[1]).max(1e-3);
         let (x0, x1, y0, y1) = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad);
         let (zt, zb) = (c.road.z0_m(), c.road.z0_m() - pad);
-        s.push_str("*NODE, NSET=PLATE\n");
         let corners = [
             [x0, y0, zb],
             [x1, y0, zb],
@@ -343,16 +321,7 @@ pub fn write_deck(
             [x1, y1, zt],
             [x0, y1, zt],
         ];
-        for (i, p) in corners.iter().enumerate() {
-            let _ = writeln!(
-                s,
-                "{}, {:.12e}, {:.12e}, {:.12e}",
-                nn + 1 + i as u32,
-                p[0],
-                p[1],
-                p[2]
-            );
-        }
+        inp::nodes(&mut s, "PLATE", nn as usize, &corners);
         let (rf, rot) = (nn + 9, nn + 10);
         let cx = 0.5 * (x0 + x1);
         let cy = 0.5 * (y0 + y1);
@@ -361,20 +330,18 @@ pub fn write_deck(
             "*NODE, NSET={ROAD_SET}\n{rf}, {cx:.12e}, {cy:.12e}, {zt:.12e}\n*NODE, NSET=ROADROT\n{rot}, {cx:.12e}, {cy:.12e}, {zt:.12e}"
         );
         let pe = ns + model.membranes.len() as u32 + 1;
-        let _ = write!(s, "*ELEMENT, TYPE=C3D8, ELSET=PLATE\n{pe}");
-        for i in 0..8 {
-            let _ = write!(s, ", {}", nn + 1 + i);
-        }
+        let plate: [u32; 8] = std::array::from_fn(|i| nn + i as u32);
+        inp::elements(
+            &mut s,
+            "TYPE=C3D8, ELSET=PLATE",
+            [(pe as usize - 1, &plate[..])],
+        );
         let _ = writeln!(
             s,
-            "\n*SOLID SECTION, ELSET=PLATE, MATERIAL=PLATE\n*MATERIAL, NAME=PLATE\n*ELASTIC\n2.0e11, 0.3\n*RIGID BODY, NSET=PLATE, REF NODE={rf}, ROT NODE={rot}"
+            "*SOLID SECTION, ELSET=PLATE, MATERIAL=PLATE\n*MATERIAL, NAME=PLATE\n*ELASTIC\n2.0e11, 0.3\n*RIGID BODY, NSET=PLATE, REF NODE={rf}, ROT NODE={rot}"
         );
-        let _ = writeln!(s, "*NSET, NSET={CONTACT_SET}");
-        id_lines(&mut s, c.nodes.iter().map(|n| n + 1));
-        s.push_str("*SURFACE, NAME=TREAD, TYPE=ELEMENT\n");
-        for &(e, k) in &slave {
-            let _ = writeln!(s, "{}, S{k}", e + 1);
-        }
+        inp::node_set(&mut s, CONTACT_SET, c.nodes.iter().copied());
+        inp::element_surface(&mut s, "TREAD", slave.iter().copied());
         let _ = writeln!(
             s,
             "*SURFACE, NAME=ROAD, TYPE=ELEMENT\n{pe}, S2\n** frictionless penalty contact: p = {0} Pa/m x penetration\n*SURFACE INTERACTION, NAME=ROADCONTACT\n*SURFACE BEHAVIOR, PRESSURE-OVERCLOSURE=LINEAR\n{0:.10e}\n*CONTACT PAIR, INTERACTION=ROADCONTACT, TYPE=NODE TO SURFACE\nTREAD, ROAD",

@@ -10,6 +10,7 @@ use crate::boundary::Condition;
 use crate::properties::RegionProperties;
 use crate::Error;
 use roadgrip_fem::axisym::STEFAN_BOLTZMANN;
+use roadgrip_fem::inp;
 use roadgrip_state::atomic::create_dir;
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::tire_mesh::{Cell2d, TireMesh};
@@ -30,7 +31,7 @@ pub enum CcxAnalysis {
     },
 }
 
-/// Write the deck text. Node and element numbers are the 0-based indices + 1.
+/// Write the deck text. Node and element numbers are the 0-based indices + 1 ([`inp`]).
 pub fn deck(
     mesh: &TireMesh,
     props: &[RegionProperties],
@@ -46,28 +47,18 @@ pub fn deck(
         "*HEADING\nroadgrip tire-heat cross-check, mesh {}",
         mesh.name
     );
-    s.push_str("*NODE, NSET=NALL\n");
-    for (i, p) in m.nodes.iter().enumerate() {
-        let _ = writeln!(s, "{}, {:.12e}, {:.12e}", i + 1, p[0], p[1]);
-    }
+    inp::nodes(&mut s, "NALL", 0, &m.nodes);
     for (ri, region) in mesh.regions.iter().enumerate() {
         for (ty, quad) in [("DCAX4", true), ("DCAX3", false)] {
-            let cells: Vec<usize> = (0..m.cells.len())
-                .filter(|&c| {
-                    m.cell_region[c] as usize == ri && matches!(m.cells[c], Cell2d::Quad(_)) == quad
-                })
-                .collect();
-            if cells.is_empty() {
-                continue;
-            }
-            let _ = writeln!(s, "*ELEMENT, TYPE={ty}, ELSET=E{ri}");
-            for c in cells {
-                let ids: Vec<String> = match &m.cells[c] {
-                    Cell2d::Quad(q) => q.iter().map(|i| (i + 1).to_string()).collect(),
-                    Cell2d::Tri(t) => t.iter().map(|i| (i + 1).to_string()).collect(),
+            let cells = m.cells.iter().enumerate().filter_map(|(c, cell)| {
+                let nodes: &[u32] = match cell {
+                    Cell2d::Quad(q) => q,
+                    Cell2d::Tri(t) => t,
                 };
-                let _ = writeln!(s, "{}, {}", c + 1, ids.join(", "));
-            }
+                (m.cell_region[c] as usize == ri && matches!(cell, Cell2d::Quad(_)) == quad)
+                    .then_some((c, nodes))
+            });
+            inp::elements(&mut s, &format!("TYPE={ty}, ELSET=E{ri}"), cells);
         }
         let p = &props[ri];
         let _ = writeln!(

@@ -14,6 +14,7 @@
 //! [`REBAR_TAG`] comment line holding the layer's constants, which `tire-mesh import` reads
 //! back, so the section file round-trips with its cords.
 
+use roadgrip_fem::inp;
 use roadgrip_state::material::Material;
 use roadgrip_state::tire::RubberDefaults;
 use roadgrip_state::tire_mesh::{Cell2d, Cell3d, FaceSet, NodeSet, RebarLayer, TireMesh};
@@ -56,16 +57,6 @@ pub struct Inflation {
     pub pressure_pa: f64,
 }
 
-fn ids(s: &mut String, it: impl Iterator<Item = u32>) {
-    for (k, i) in it.enumerate() {
-        if k > 0 {
-            s.push_str(if k % 16 == 0 { ",\n" } else { ", " });
-        }
-        let _ = write!(s, "{i}");
-    }
-    s.push('\n');
-}
-
 fn head(s: &mut String, m: &TireMesh, what: &str) {
     let _ = writeln!(
         s,
@@ -77,30 +68,26 @@ fn head(s: &mut String, m: &TireMesh, what: &str) {
 
 fn node_sets(s: &mut String, sets: &[NodeSet]) {
     for n in sets {
-        let _ = writeln!(s, "*NSET, NSET={}", n.name);
-        ids(s, n.nodes.iter().map(|&i| i + 1));
+        inp::node_set(s, &n.name, n.nodes.iter().copied());
     }
 }
 
 fn surfaces(s: &mut String, sets: &[FaceSet]) {
     for f in sets {
-        let _ = writeln!(s, "*SURFACE, NAME={}, TYPE=ELEMENT", f.name);
-        for &(c, k) in &f.faces {
-            let _ = writeln!(s, "{}, S{k}", c + 1);
-        }
+        inp::element_surface(s, &f.name, f.faces.iter().copied());
     }
 }
 
 fn region_sets(s: &mut String, m: &TireMesh, region: &[u16]) {
     for (r, name) in m.regions.iter().enumerate() {
-        let _ = writeln!(s, "*ELSET, ELSET={name}");
-        ids(
+        inp::element_set(
             s,
+            name,
             region
                 .iter()
                 .enumerate()
                 .filter(|(_, &x)| x as usize == r)
-                .map(|(i, _)| i as u32 + 1),
+                .map(|(i, _)| i as u32),
         );
     }
 }
@@ -173,39 +160,18 @@ pub fn inp_2d(m: &TireMesh, rubber: &Rubber, inflation: Option<Inflation>) -> St
     let s2 = &m.mesh2d;
     let mut s = String::with_capacity(64 * (s2.nodes.len() + s2.cells.len()));
     head(&mut s, m, "axisymmetric section");
-    s.push_str("*NODE, NSET=NALL\n");
-    for (i, p) in s2.nodes.iter().enumerate() {
-        let _ = writeln!(s, "{}, {:.12e}, {:.12e}", i + 1, p[0], p[1]);
-    }
+    inp::nodes(&mut s, "NALL", 0, &s2.nodes);
     for (ty, want_quad) in [("CAX4", true), ("CAX3", false)] {
-        let mut first = true;
-        for (i, c) in s2.cells.iter().enumerate() {
-            match (c, want_quad) {
-                (Cell2d::Quad(q), true) => {
-                    if first {
-                        let _ = writeln!(s, "*ELEMENT, TYPE={ty}");
-                        first = false;
-                    }
-                    let _ = writeln!(
-                        s,
-                        "{}, {}, {}, {}, {}",
-                        i + 1,
-                        q[0] + 1,
-                        q[1] + 1,
-                        q[2] + 1,
-                        q[3] + 1
-                    );
-                }
-                (Cell2d::Tri(t), false) => {
-                    if first {
-                        let _ = writeln!(s, "*ELEMENT, TYPE={ty}");
-                        first = false;
-                    }
-                    let _ = writeln!(s, "{}, {}, {}, {}", i + 1, t[0] + 1, t[1] + 1, t[2] + 1);
-                }
-                _ => {}
-            }
-        }
+        let cells = s2
+            .cells
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| match (c, want_quad) {
+                (Cell2d::Quad(q), true) => Some((i, &q[..])),
+                (Cell2d::Tri(t), false) => Some((i, &t[..])),
+                _ => None,
+            });
+        inp::elements(&mut s, &format!("TYPE={ty}"), cells);
     }
     region_sets(&mut s, m, &s2.cell_region);
     node_sets(&mut s, &s2.node_sets);
@@ -220,12 +186,11 @@ pub fn inp_2d(m: &TireMesh, rubber: &Rubber, inflation: Option<Inflation>) -> St
             segs.len()
         );
         rebar_tag(&mut s, l);
-        let _ = writeln!(s, "*NSET, NSET=REBAR_{}", l.name);
-        let mut nodes: Vec<u32> = segs.iter().map(|g| g[0] + 1).collect();
+        let mut nodes: Vec<u32> = segs.iter().map(|g| g[0]).collect();
         if let Some(g) = segs.last() {
-            nodes.push(g[1] + 1);
+            nodes.push(g[1]);
         }
-        ids(&mut s, nodes.into_iter());
+        inp::node_set(&mut s, &format!("REBAR_{}", l.name), nodes);
     }
     rubber_sections(&mut s, m, &s2.cell_region, rubber);
     if let Some(inf) = inflation {
@@ -239,50 +204,34 @@ pub fn inp_3d(m: &TireMesh, rubber: &Rubber, inflation: Option<Inflation>) -> Op
     let s3 = m.mesh3d.as_ref()?;
     let mut s = String::with_capacity(80 * (s3.nodes.len() + s3.cells.len()));
     head(&mut s, m, "3D revolved tire");
-    s.push_str("*NODE, NSET=NALL\n");
-    for (i, p) in s3.nodes.iter().enumerate() {
-        let _ = writeln!(s, "{}, {:.12e}, {:.12e}, {:.12e}", i + 1, p[0], p[1], p[2]);
-    }
+    inp::nodes(&mut s, "NALL", 0, &s3.nodes);
     for (ty, want_hex) in [("C3D8", true), ("C3D6", false)] {
-        let mut first = true;
-        for (i, c) in s3.cells.iter().enumerate() {
-            let nodes: &[u32] = match (c, want_hex) {
-                (Cell3d::Hex(h), true) => h,
-                (Cell3d::Wedge(w), false) => w,
-                _ => continue,
-            };
-            if first {
-                let _ = writeln!(s, "*ELEMENT, TYPE={ty}");
-                first = false;
-            }
-            let _ = write!(s, "{}", i + 1);
-            for n in nodes {
-                let _ = write!(s, ", {}", n + 1);
-            }
-            s.push('\n');
-        }
+        let cells = s3
+            .cells
+            .iter()
+            .enumerate()
+            .filter_map(|(i, c)| match (c, want_hex) {
+                (Cell3d::Hex(h), true) => Some((i, &h[..])),
+                (Cell3d::Wedge(w), false) => Some((i, &w[..])),
+                _ => None,
+            });
+        inp::elements(&mut s, &format!("TYPE={ty}"), cells);
     }
     region_sets(&mut s, m, &s3.cell_region);
     node_sets(&mut s, &s3.node_sets);
     surfaces(&mut s, &s3.face_sets);
     rubber_sections(&mut s, m, &s3.cell_region, rubber);
-    let mut next = s3.cells.len() as u32 + 1;
+    let mut next = s3.cells.len();
     s.push_str("** CalculiX has no rebar: each layer is an isotropic membrane of the smeared cord thickness A/spacing with the cord modulus (over-stiff across the cords)\n");
     for (layer, quads) in &s3.rebar_membranes {
         let l = &m.rebar[*layer as usize];
         rebar_comment(&mut s, l);
         let _ = writeln!(s, "*ELEMENT, TYPE=M3D4, ELSET=REBAR_{}", l.name);
-        for q in quads {
-            let _ = writeln!(
-                s,
-                "{next}, {}, {}, {}, {}",
-                q[0] + 1,
-                q[1] + 1,
-                q[2] + 1,
-                q[3] + 1
-            );
-            next += 1;
-        }
+        inp::element_lines(
+            &mut s,
+            quads.iter().enumerate().map(|(k, q)| (next + k, &q[..])),
+        );
+        next += quads.len();
         let _ = writeln!(
             s,
             "*MEMBRANE SECTION, ELSET=REBAR_{0}, MATERIAL=REBAR_{0}\n{1:.10e}\n*MATERIAL, NAME=REBAR_{0}\n*ELASTIC\n{2:.10e}, {3}\n*DENSITY\n{4}",
