@@ -6,6 +6,7 @@
 
 use crate::layout::Upstream;
 use crate::stages::{Stage, StageCall};
+use roadgrip_state::atomic::create_dir;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::scenario::Scenario;
 use roadgrip_state::{read_document, write_document, Document, RunOutcome, StateError, StateKind};
@@ -77,7 +78,7 @@ pub fn ensure(
         return Ok((dir, Use::Reused));
     }
     let lock_path = dir.with_extension("lock");
-    std::fs::create_dir_all(study_dir.join(CACHE_DIR)).map_err(|e| e.to_string())?;
+    create_dir(&study_dir.join(CACHE_DIR)).map_err(|e| e.to_string())?;
     let lock = std::fs::File::create(&lock_path)
         .map_err(|e| format!("{}: cannot create: {e}", lock_path.display()))?;
     lock.lock()
