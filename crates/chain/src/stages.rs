@@ -389,6 +389,8 @@ fn tire_static(call: &StageCall) -> StageResult {
     let mut case = roadgrip_structure::cli::CaseArgs::for_tire(spec, preset, call.dir.clone());
     case.pressure = format!("{}Pa", op.inflation_pa);
     case.material = call.upstream.file("prony-fit", MATERIAL);
+    // the chain reports the stages itself
+    case.quiet = true;
     let args = roadgrip_structure::cli::Args {
         command: None,
         run: roadgrip_structure::cli::RunArgs {

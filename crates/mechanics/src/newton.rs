@@ -88,6 +88,7 @@ pub struct Options {
     /// First increment of the load factor (fraction of a step; [`crate::load_path`]).
     pub initial_increment: f64,
     pub min_increment: f64,
+    /// Report each iteration's |R| and the tangent's fallbacks on stderr.
     pub verbose: bool,
 }
 
@@ -250,6 +251,12 @@ impl Newton {
         for it in 0..self.options.max_iterations {
             let constrained = fixed.iter().any(|&(d, v)| (v - u[d]).abs() > 0.0);
             history.push(rn);
+            if self.options.verbose {
+                eprintln!(
+                    "  iteration {it:>2}: |R| {rn:.3e} N (target {:.1e} N)",
+                    self.options.tolerance * reference
+                );
+            }
             if !rn.is_finite() {
                 return not_converged(history);
             }

@@ -50,9 +50,10 @@ pub struct CaseArgs {
     /// Output directory (required).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print Newton's progress.
+    /// No progress lines on stderr (by default each load step and Newton iteration is
+    /// reported).
     #[arg(long)]
-    pub verbose: bool,
+    pub quiet: bool,
     /// Factorise the consistent (unsymmetric) tangent with LU instead of Cholesky.
     #[arg(long)]
     pub lu: bool,
@@ -85,7 +86,7 @@ impl CaseArgs {
             contact_arc_deg: None,
             contact_segments: None,
             out: Some(out),
-            verbose: false,
+            quiet: false,
             lu: false,
         }
     }

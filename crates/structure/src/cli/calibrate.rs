@@ -161,7 +161,7 @@ pub(super) fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Resul
                         100.0 * ew,
                     ]);
                     let score = calibration_score(el, ew);
-                    if c.verbose {
+                    if !c.quiet {
                         eprintln!(
                             "tire-static calibrate: {trial} -> {:.1} x {:.1} mm",
                             1e3 * p.length_m,

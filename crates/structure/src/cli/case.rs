@@ -224,7 +224,7 @@ pub(super) fn options(c: &CaseArgs) -> Options {
         } else {
             Tangent::Auto
         },
-        verbose: c.verbose,
+        verbose: !c.quiet,
         ..Options::default()
     }
 }

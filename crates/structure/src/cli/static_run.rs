@@ -61,7 +61,7 @@ pub(super) fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<
     )?;
     let loading = (r.loading_time, r.temperature);
     let log = |s: &str| {
-        if c.verbose {
+        if !c.quiet {
             eprintln!("tire-static: {s}");
         }
     };
