@@ -169,8 +169,6 @@ pub fn free_rolling(
     let omega = spin.omega(y[n]);
     u.copy_from_slice(&y[..n]);
     let mut reports = vec![rep];
-    problem.drive.omega_rad_s = omega;
-    let free = figures(problem, u)?;
     // the slip stiffness: a braking probe, continued from free rolling
     let u_free = u.to_vec();
     let probe = omega * (1.0 - SLIP_PROBE);
@@ -181,11 +179,11 @@ pub fn free_rolling(
     let rep = probed.map_err(|e| format!("the slip probe at omega = {probe:.4} rad/s: {e}"))?;
     reports.push(rep);
     let braked = figures(problem, u)?;
-    let stiffness = -(braked.wrench.fx_n - free.wrench.fx_n) / SLIP_PROBE;
-    // back to free rolling (the figures refresh the transported fields there)
+    // back to free rolling (its figures refresh the transported fields there)
     u.copy_from_slice(&u_free);
     problem.drive.omega_rad_s = omega;
     let free = figures(problem, u)?;
+    let stiffness = -(braked.wrench.fx_n - free.wrench.fx_n) / SLIP_PROBE;
     Ok((omega, free, reports, stiffness))
 }
 
@@ -239,7 +237,8 @@ impl SteadyProblem for FreeSpin<'_, '_> {
         self.problem.progress(state);
     }
     /// b = dR/dq and d = dT/dq / radius by differences in q, c^T K^-1 b by a directional
-    /// difference of the torque along K^-1 b.
+    /// difference of the torque along K^-1 b. The model's cached fields are left at the last
+    /// evaluation; every residual sets the spin and sweeps them afresh.
     fn border(&mut self, y: &[f64], pre: &Preconditioner) -> Result<Option<Border>, String> {
         let n = y.len() - 1;
         let mut held = vec![false; n];
@@ -272,8 +271,6 @@ impl SteadyProblem for FreeSpin<'_, '_> {
         } else {
             0.0
         };
-        // leave the model at the state it was called at
-        self.full_residual(y, &mut r0)?;
         let schur = d - cz;
         if !schur.is_finite() || schur == 0.0 {
             return Err(format!(
