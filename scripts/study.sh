@@ -30,7 +30,7 @@ echo "study: footprints in $OUT/static/footprints.csv"
 # it), then a braking sweep by continuation; the rubber is the fitted material at the
 # footprint's temperature.
 cargo build --release -q --bin tire-roll
-# (The frictional PIARC solve does not converge yet, issue 14: the study goes on without it.)
+# (A point that does not converge stops the stage with its record; the study goes on.)
 if "$BIN/tire-roll" steady --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
     --speed 70km/h --mu 1.0 --slip-ratios 0,0.05,...,0.2 --out "$OUT/roll"; then
     echo "study: rolling points in $OUT/roll/operating_points.csv"
@@ -74,6 +74,21 @@ HEAT_SOURCES="TREAD=60000,SHOULDER=60000,BELT=40000,BELT_EDGE=60000,SIDEWALL=200
     --material "$MATERIAL" \
     --ambient 21C --pavement 21C --air 36C --speed 70km/h \
     --transient --until 3000s --out "$OUT/tire-heat-warmup"
+
+# --- dissipate (stage 4) and tire-heat on its sources: the rolling tire's heat -----------
+# The last rolling point (20 % slip) -> dashpot heat per cell and the friction heat on the
+# tread of the PIARC section -> the steady temperature and a 250 s warm-up with cool-down.
+if [ -f "$OUT/roll/rolling.ron" ]; then
+    cargo build --release -q --bin dissipate
+    "$BIN/dissipate" --rolling "$OUT/roll/rolling.ron" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
+        --out "$OUT/dissipate"
+    "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" --source "$OUT/dissipate/heat_source.ron" \
+        --material "$MATERIAL" --ambient 21C --pavement 21C --air 36C --speed 70km/h \
+        --out "$OUT/tire-heat-computed"
+    "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" --source "$OUT/dissipate/heat_source.ron" \
+        --material "$MATERIAL" --ambient 21C --pavement 21C --air 36C --speed 70km/h \
+        --transient --until 2500s --stop-at 250s --out "$OUT/tire-heat-computed-transient"
+fi
 
 # --- Stage 6: hydroplaning (hydroplane) -----------------------------------------------------
 # Empirical speeds at the PIARC inflation pressure over a 5 mm film; the dam break at two

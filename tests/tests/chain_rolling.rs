@@ -1,15 +1,22 @@
 //! tire-roll in the chain: prony-fit's rubber and tire-static's footprint of a coarse PIARC
 //! 165R15 (24 segments, 16 mm section elements: about 20 000 unknowns, the footprint within
 //! 1 % of the default mesh's), both written as state files, rolled by the steady-rolling stage
-//! through files, and its rolling state, tables and summary read back as the dissipation stage
-//! and the tests outside the repo read them.
+//! through files, and its rolling state, tables and summary read back as the tests outside the
+//! repo read them; then the dissipation stage turns the rolling state into heat sources on the
+//! thermal mesh's section and the thermal stage solves with them.
 
+use roadgrip_chain::thermo_loop::{passes, LoopInputs, LoopOptions};
 use roadgrip_chain::TireMesher;
+use roadgrip_dissipation::{run as dissipate, Config as DissipationConfig};
 use roadgrip_rolling::stage::{run as roll, Config};
 use roadgrip_state::footprint::Footprint;
-use roadgrip_state::rolling::Rolling;
-use roadgrip_state::{read_document, RunOutcome};
+use roadgrip_state::heat_source::{HeatSource, SourceOrigin};
+use roadgrip_state::material::Material;
+use roadgrip_state::operating::Operating;
+use roadgrip_state::rolling::{PointResult, Rolling};
+use roadgrip_state::{read_document, write_document, RunOutcome};
 use roadgrip_structure::cli::{run_with as press, Args, CaseArgs, RunArgs};
+use std::path::{Path, PathBuf};
 
 const LOAD_N: f64 = 4000.0;
 const MU: f64 = 1.0;
@@ -20,20 +27,7 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     // the rubber of the embedded PIARC data
     let mat_dir = dir.join("prony-fit");
     roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &mat_dir).unwrap();
-    // the static footprint of the coarse tire with that rubber
-    let fp_dir = dir.join("tire-static");
-    let mut case = CaseArgs::for_tire(None, Some("piarc-165r15".into()), fp_dir.clone());
-    case.material = Some(mat_dir.join("material.ron"));
-    case.segments = Some(24);
-    case.element_size = Some("16mm".into());
-    let args = Args {
-        command: None,
-        run: RunArgs {
-            case,
-            loads: format!("{LOAD_N}N"),
-        },
-    };
-    press(&args, Some(&TireMesher)).unwrap();
+    let fp_dir = coarse_footprint(&dir, &mat_dir.join("material.ron"));
     let footprint = read_document::<Footprint>(&fp_dir.join("footprint.ron"))
         .unwrap()
         .payload;
@@ -99,4 +93,180 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     // passenger tires: 0.005-0.015 (ISO 28580); the coarse mesh only has to land in the range
     assert!(rrc > 0.002 && rrc < 0.03, "C_rr {rrc}");
     assert!(out.join("tire_roll.vtu").exists());
+
+    dissipate_and_heat(
+        &dir,
+        &out.join("rolling.ron"),
+        &fp_dir.join("tire_mesh.ron"),
+        braking,
+    );
+}
+
+/// The static footprint of the coarse PIARC tire with the rubber `material`, in
+/// `dir/tire-static`.
+fn coarse_footprint(dir: &Path, material: &Path) -> PathBuf {
+    let fp_dir = dir.join("tire-static");
+    let mut case = CaseArgs::for_tire(None, Some("piarc-165r15".into()), fp_dir.clone());
+    case.material = Some(material.to_path_buf());
+    case.segments = Some(24);
+    case.element_size = Some("16mm".into());
+    let args = Args {
+        command: None,
+        run: RunArgs {
+            case,
+            loads: format!("{LOAD_N}N"),
+        },
+    };
+    press(&args, Some(&TireMesher)).unwrap();
+    fp_dir
+}
+
+/// The tire-mesh stage's PIARC mesh (the thermal stage's section) in `dir/tire-mesh`.
+fn thermal_mesh(dir: &Path) -> PathBuf {
+    let mesh_dir = dir.join("tire-mesh");
+    roadgrip_chain_tests::piarc_mesh(mesh_dir.clone());
+    mesh_dir.join("tire_mesh.ron")
+}
+
+/// The heat sources of the braking point on the rolling mesh's own section (the identity
+/// map) and on the tire-mesh stage's finer section, and the thermal stage on the latter.
+fn dissipate_and_heat(dir: &Path, rolling: &Path, rolling_mesh: &Path, point: &PointResult) {
+    let thermal_mesh = thermal_mesh(dir);
+    let num = |s: &roadgrip_state::summary::Summary, q: &str| -> f64 {
+        s.get(q)
+            .unwrap_or_else(|| panic!("summary row {q}"))
+            .parse()
+            .unwrap()
+    };
+    let viscous = point.energy.viscous_w;
+    for (name, mesh) in [("own", rolling_mesh), ("thermal", thermal_mesh.as_path())] {
+        let mut cfg = DissipationConfig::new(rolling.to_path_buf(), mesh.to_path_buf());
+        cfg.plots = name == "thermal";
+        let out = dir.join(format!("dissipate-{name}"));
+        let s = dissipate(&cfg, &out).unwrap();
+        // the rings' dashpot heat is the rolling state's dissipation, and no heat is lost on
+        // the way to the section
+        assert!(num(&s, "mapping_error") < 1e-9, "{name}");
+        assert!(
+            (num(&s, "heat_viscous") - viscous).abs() < 1e-9 * viscous,
+            "{name}: {} vs {viscous}",
+            num(&s, "heat_viscous")
+        );
+        let patch = num(&s, "friction_power");
+        assert!((patch - point.energy.friction_w).abs() < 1e-9 * patch.max(1.0));
+        let share = num(&s, "friction_share_tire");
+        assert!((num(&s, "heat_friction") - share * patch).abs() < 1e-9 * patch.max(1.0));
+        // the dissipated power against the power the road and axle put in, as the rolling
+        // stage balanced them (this coarse mesh closes that balance to only about 25 % at
+        // 2 % slip; it converges with refinement: docs/validation.md)
+        let (from_loss, from_axle) = (
+            num(&s, "rolling_resistance_from_dissipation"),
+            num(&s, "rolling_resistance_from_axle"),
+        );
+        let error = (from_axle - from_loss) / from_axle.abs().max(from_loss.abs());
+        assert!(
+            (error - point.energy.relative_error).abs() < 1e-9,
+            "{from_loss} vs {from_axle}: {error} vs {}",
+            point.energy.relative_error
+        );
+        let doc = read_document::<HeatSource>(&out.join("heat_source.ron")).unwrap();
+        assert!(matches!(doc.payload.origin, SourceOrigin::Computed { .. }));
+        if name == "thermal" {
+            assert!(
+                out.join("heat_rate_field.png").exists() && out.join("tread_flux.csv").exists()
+            );
+            // the thermal stage on these sources generates exactly their heat
+            let heat = roadgrip_thermal::Args {
+                mesh: thermal_mesh.clone(),
+                source: Some(out.join("heat_source.ron")),
+                no_plots: true,
+                out: dir.join("tire-heat"),
+                ..Default::default()
+            };
+            let t = roadgrip_thermal::run(&heat).unwrap();
+            let total = num(&s, "heat_total");
+            assert!(
+                (num(&t, "heat_generated") - total).abs() < 1e-6 * total,
+                "{} vs {total}",
+                num(&t, "heat_generated")
+            );
+        }
+    }
+}
+
+#[test]
+fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass() {
+    let dir = roadgrip_chain_tests::scratch("loop");
+    // the embedded PIARC rubber with its WLF switched off (c1 = 0: a_T = 1 at any temperature)
+    let fitted = dir.join("prony-fit");
+    roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &fitted).unwrap();
+    let mut doc = read_document::<Material>(&fitted.join("material.ron")).unwrap();
+    doc.payload.wlf.c1 = 0.0;
+    let material = dir.join("material.ron");
+    write_document(&material, &doc).unwrap();
+    let inputs = LoopInputs {
+        footprint: coarse_footprint(&dir, &material).join("footprint.ron"),
+        material,
+        mesh: thermal_mesh(&dir),
+        operating: Operating {
+            load_n: LOAD_N,
+            inflation_pa: 2e5,
+            speed_m_s: 70.0 / 3.6,
+            slip_ratio: 0.0,
+            slip_angle_deg: 0.0,
+            ambient_c: 20.0,
+            pavement_c: 25.0,
+            contained_air_c: Some(35.0),
+            interface_mu: Some(MU),
+        },
+    };
+    let opts = LoopOptions {
+        max_passes: 4,
+        quiet: true,
+        plots: false,
+    };
+    let out = dir.join("loop");
+    let r = passes(&inputs, &out, &opts).unwrap();
+    // the rubber does not feel the temperatures of pass 1, so pass 2 repeats it: settled at
+    // the first comparison
+    assert!(r.settled, "{:?}", r.passes);
+    assert_eq!(r.passes.len(), 2);
+    let p = &r.passes[1];
+    assert!(p.temperature_change_k.unwrap() < 1e-6, "{p:?}");
+    assert!(p.mu_change.unwrap().abs() < 1e-9, "{p:?}");
+    // the dissipated heat warms the tread above the air and road
+    assert!(
+        r.passes[0].heat_total_w > 0.0 && r.passes[0].tire_band_c > 25.0,
+        "{:?}",
+        r.passes[0]
+    );
+    // pass 2 rolled the rubber at pass 1's temperatures, not the footprint's
+    let rolled = |n: usize| {
+        read_document::<Rolling>(&out.join(format!("pass-{n}/tire-roll/rolling.ron")))
+            .unwrap()
+            .payload
+            .result
+            .operating
+            .temperature_c
+    };
+    assert!(
+        (rolled(2) - rolled(1)).abs() > 1.0,
+        "{} {}",
+        rolled(1),
+        rolled(2)
+    );
+    // a second run reads the complete passes back
+    let again = passes(&inputs, &out, &opts).unwrap();
+    assert!(again.settled && again.passes.iter().all(|p| p.reused));
+    assert_eq!(
+        again.passes,
+        r.passes
+            .iter()
+            .cloned()
+            .map(|mut p| {
+                p.reused = true;
+                p
+            })
+            .collect::<Vec<_>>()
+    );
 }

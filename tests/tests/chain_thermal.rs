@@ -143,18 +143,7 @@ fn test_chain_thermal_step_reads_the_sibling_tire_mesh() {
 #[test]
 fn test_chain_tiremesh_preset_then_thermal() {
     let run = dir("preset");
-    let mesh_args = roadgrip_tiremesh::cli::Args {
-        command: None,
-        spec: None,
-        preset: Some("piarc-165r15".into()),
-        groove_depth: None,
-        segments: None,
-        contact_arc: None,
-        material: None,
-        inflation: None,
-        out: Some(run.join("tire-mesh")),
-    };
-    roadgrip_tiremesh::cli::run(&mesh_args).unwrap();
+    roadgrip_chain_tests::piarc_mesh(run.join("tire-mesh"));
     let op = Operating {
         load_n: 4000.0,
         inflation_pa: 200e3,

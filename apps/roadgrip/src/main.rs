@@ -26,6 +26,11 @@ enum Command {
     TireMesh(Box<roadgrip_tiremesh::cli::Args>),
     /// Inflate and load the tire on a flat road: footprint, load-deflection (stage tire-static).
     TireStatic(Box<roadgrip_structure::cli::Args>),
+    /// Roll the tire on the road (stage tire-roll; `steady`: free rolling, braking, traction,
+    /// cornering).
+    TireRoll(Box<roadgrip_rolling::cli::Args>),
+    /// Heat sources of the rolling tire on the cross-section (stage dissipate).
+    Dissipate(Box<roadgrip_dissipation::cli::Args>),
     /// Run the chain of stages on a scenario (default: the embedded PIARC 165R15 case).
     Run {
         /// Scenario file (RON); the embedded default when omitted.
@@ -40,6 +45,24 @@ enum Command {
         /// tire-roll` for a quick run; the run record lists it as skipped.
         #[arg(long, value_name = "STAGE")]
         skip: Vec<String>,
+    },
+    /// The thermo-mechanical loop on a scenario: steady rolling -> dissipate -> tire-heat ->
+    /// the rubber at those temperatures -> rolling again, until temperatures and mu_x settle.
+    Loop {
+        /// Scenario file (RON); the embedded default when omitted.
+        scenario: Option<PathBuf>,
+        /// Loop directory (created if missing; rerunning resumes at the first incomplete pass).
+        #[arg(long)]
+        out: PathBuf,
+        /// Passes run at most (at least 2).
+        #[arg(long, default_value_t = roadgrip_chain::thermo_loop::DEFAULT_MAX_PASSES)]
+        max_passes: usize,
+        /// No progress on stderr.
+        #[arg(long)]
+        quiet: bool,
+        /// Skip the pictures.
+        #[arg(long)]
+        no_plots: bool,
     },
     /// A parameter study: the cases of STUDY.ron on this machine or as one Slurm job array,
     /// shared upstream work computed once, results.csv, regressions.csv, plots, report.md.
@@ -141,6 +164,29 @@ fn main() -> ExitCode {
             quiet,
             skip,
         } => roadgrip_chain::run::run(scenario.as_deref(), out, quiet, &skip),
+        Command::Loop {
+            scenario,
+            out,
+            max_passes,
+            quiet,
+            no_plots,
+        } => {
+            let opts = roadgrip_chain::thermo_loop::LoopOptions {
+                max_passes,
+                quiet,
+                plots: !no_plots,
+            };
+            roadgrip_chain::thermo_loop::run_loop(scenario.as_deref(), &out, &opts).map(|r| {
+                println!(
+                    "roadgrip loop: settled after {} passes; results in {}",
+                    r.passes.len(),
+                    out.display()
+                );
+                if let Ok(s) = roadgrip_chain::summary_file::read(&out.join("summary.csv")) {
+                    print!("{}", s.to_screen());
+                }
+            })
+        }
         Command::Sweep(args) => sweep(args),
         Command::SweepCase { dir, index } => {
             study::run_task(&dir, index).and_then(|r| match r.outcome {
@@ -162,6 +208,23 @@ fn main() -> ExitCode {
                     message: e.to_string(),
                 })
         }
+        Command::TireRoll(args) => {
+            let roadgrip_rolling::cli::Command::Steady(steady) = &args.command;
+            steady
+                .config()
+                .and_then(|cfg| roadgrip_rolling::stage::run(&cfg, &steady.out))
+                .map(|s| print!("{}", s.to_screen()))
+                .map_err(|e| ChainError::Stage {
+                    stage: "tire-roll".into(),
+                    message: e.to_string(),
+                })
+        }
+        Command::Dissipate(args) => roadgrip_dissipation::run(&args.config(), &args.out)
+            .map(|s| print!("{}", s.to_screen()))
+            .map_err(|e| ChainError::Stage {
+                stage: "dissipate".into(),
+                message: e.to_string(),
+            }),
         Command::PronyFit(args) => roadgrip_prony::cli::run_and_print(&args)
             .map(|_| ())
             .map_err(|e| ChainError::Stage {

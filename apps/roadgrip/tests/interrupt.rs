@@ -29,6 +29,8 @@ fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_fi
             "tire-static",
             "--skip",
             "tire-roll",
+            "--skip",
+            "dissipate",
             "--out",
         ])
         .arg(&dir)

@@ -12,6 +12,10 @@ pub const MATERIAL: &str = "material.ron";
 pub const TIRE_MESH: &str = "tire_mesh.ron";
 /// The static footprint state of tire-static, in its stage directory.
 pub const FOOTPRINT: &str = "footprint.ron";
+/// The steady-rolling state of tire-roll, in its stage directory.
+pub const ROLLING: &str = "rolling.ron";
+/// The heat sources of dissipate, in its stage directory.
+pub const HEAT_SOURCE: &str = "heat_source.ron";
 /// The headline results every stage writes, rows `quantity,value,unit`.
 pub const SUMMARY: &str = "summary.csv";
 /// The record of a chained run (`roadgrip run`).

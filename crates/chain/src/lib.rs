@@ -1,6 +1,7 @@
 //! roadgrip-chain: the crate that joins the stages (DESIGN.md, "Workspace"). It holds the run
 //! layout ([`layout`]), the one table through which every stage is called ([`stages`]),
-//! `roadgrip run` ([`run`]) and parameter studies, `roadgrip sweep` ([`study`]).
+//! `roadgrip run` ([`run`]), the thermo-mechanical loop `roadgrip loop` ([`thermo_loop`]) and
+//! parameter studies, `roadgrip sweep` ([`study`]).
 //!
 //! Like `coupling`, this crate depends on the stage crates; no stage crate depends on it.
 
@@ -12,6 +13,7 @@ pub mod run;
 pub mod stages;
 pub mod study;
 pub mod summary_file;
+pub mod thermo_loop;
 
 pub use mesher::TireMesher;
 

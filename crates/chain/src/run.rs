@@ -51,6 +51,8 @@ const NEEDS: &[(&str, &str, &str)] = &[
     ("tire-heat", "tire-mesh", "tire-mesh/tire_mesh.ron"),
     ("tire-roll", "tire-static", "tire-static/footprint.ron"),
     ("tire-roll", "prony-fit", "prony-fit/material.ron"),
+    ("dissipate", "tire-roll", "tire-roll/rolling.ron"),
+    ("dissipate", "tire-mesh", "tire-mesh/tire_mesh.ron"),
 ];
 
 /// Refuse a `--skip` that leaves a later stage without its input, before any work starts.
@@ -282,7 +284,12 @@ mod tests {
             "{err}"
         );
         assert!(!dir.exists(), "nothing is written for a refused run");
-        assert!(check_skips(&["tire-mesh".into(), "tire-heat".into()]).is_ok());
+        // the dissipation stage reads the mesh too
+        let err = check_skips(&["tire-mesh".into(), "tire-heat".into()])
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("dissipate"), "{err}");
+        assert!(check_skips(&["tire-mesh".into(), "tire-heat".into(), "dissipate".into()]).is_ok());
     }
 
     #[test]

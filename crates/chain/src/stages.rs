@@ -3,8 +3,9 @@
 //! runs it. `roadgrip run` and `roadgrip sweep` both go through this table, so a stage is called
 //! one way in both.
 
-use crate::layout::{Upstream, FOOTPRINT, MATERIAL, TIRE_MESH};
+use crate::layout::{Upstream, FOOTPRINT, HEAT_SOURCE, MATERIAL, ROLLING, TIRE_MESH};
 use crate::mesher::TireMesher;
+use roadgrip_state::operating::Operating;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::scenario::Scenario;
 use roadgrip_state::summary::Summary;
@@ -32,8 +33,11 @@ pub struct StageCall<'a> {
 /// One stage of the chain.
 pub struct Stage {
     pub name: &'static str,
-    /// Upstream stages whose files this stage reads (when they ran).
+    /// Upstream stages whose files this stage reads (when they ran); a study runs them too.
     pub needs: &'static [&'static str],
+    /// Upstream stages whose files this stage reads if they ran in the same run or case, and
+    /// does without otherwise (a study does not run them for it).
+    pub uses: &'static [&'static str],
     /// The scenario inputs this stage reads, as (name, value) pairs: with the keys of its
     /// upstream stages they make its cache key. Files are named by their SHA-256.
     pub inputs: fn(&Scenario) -> Result<Inputs, String>,
@@ -59,6 +63,7 @@ pub const STAGES: &[Stage] = &[
     Stage {
         name: "prony-fit",
         needs: &[],
+        uses: &[],
         inputs: prony_inputs,
         writes: &[
             "n_terms",
@@ -85,6 +90,7 @@ pub const STAGES: &[Stage] = &[
     Stage {
         name: "tire-mesh",
         needs: &[],
+        uses: &[],
         inputs: tire_inputs,
         writes: &[
             "tire",
@@ -108,6 +114,7 @@ pub const STAGES: &[Stage] = &[
     Stage {
         name: "pave-surface",
         needs: &[],
+        uses: &[],
         inputs: |s| Ok(vec![("mix", s.mix.clone()), ("seed", s.seed.to_string())]),
         writes: &[
             "mpd",
@@ -121,8 +128,89 @@ pub const STAGES: &[Stage] = &[
         run: pave_surface,
     },
     Stage {
+        name: "tire-static",
+        needs: &["prony-fit"],
+        uses: &[],
+        inputs: |s| {
+            let mut v = tire_inputs(s)?;
+            v.push(("inflation_pa", s.operating.inflation_pa.to_string()));
+            v.push(("load_n", s.operating.load_n.to_string()));
+            Ok(v)
+        },
+        writes: &[
+            "footprint_length",
+            "footprint_width",
+            "contact_area",
+            "deflection",
+        ],
+        headline: &[
+            "footprint_length",
+            "footprint_width",
+            "contact_area",
+            "deflection",
+            "wall_time",
+        ],
+        run: tire_static,
+    },
+    Stage {
+        name: "tire-roll",
+        needs: &["prony-fit", "tire-static"],
+        uses: &[],
+        inputs: |s| {
+            let op = &s.operating;
+            Ok(vec![
+                ("speed_m_s", op.speed_m_s.to_string()),
+                ("slip_ratio", op.slip_ratio.to_string()),
+                ("slip_angle_deg", op.slip_angle_deg.to_string()),
+                ("interface_mu", op.interface_mu().to_string()),
+            ])
+        },
+        writes: &[
+            "effective_rolling_radius",
+            "rolling_resistance_coefficient",
+            "longitudinal_slip_stiffness",
+            "cornering_stiffness",
+            "fx_over_fz",
+            "fy_over_fz",
+        ],
+        headline: &[
+            "effective_rolling_radius",
+            "rolling_resistance_coefficient",
+            "fx_over_fz",
+            "fy_over_fz",
+            "wall_time",
+        ],
+        run: tire_roll,
+    },
+    Stage {
+        name: "dissipate",
+        needs: &["tire-roll", "tire-mesh"],
+        uses: &[],
+        inputs: |_| Ok(vec![]),
+        writes: &[
+            "heat_total",
+            "heat_viscous",
+            "heat_friction",
+            "friction_power",
+            "rolling_resistance_from_dissipation",
+            "rolling_resistance_from_axle",
+            "energy_balance_error",
+            "mapping_error",
+            "heat_*",
+        ],
+        headline: &[
+            "heat_total",
+            "heat_viscous",
+            "heat_friction",
+            "rolling_resistance_from_dissipation",
+            "energy_balance_error",
+        ],
+        run: dissipate,
+    },
+    Stage {
         name: "tire-heat",
         needs: &["prony-fit", "tire-mesh"],
+        uses: &["dissipate"],
         inputs: |s| {
             let op = &s.operating;
             Ok(vec![
@@ -155,61 +243,9 @@ pub const STAGES: &[Stage] = &[
         run: tire_heat,
     },
     Stage {
-        name: "tire-static",
-        needs: &["prony-fit"],
-        inputs: |s| {
-            let mut v = tire_inputs(s)?;
-            v.push(("inflation_pa", s.operating.inflation_pa.to_string()));
-            v.push(("load_n", s.operating.load_n.to_string()));
-            Ok(v)
-        },
-        writes: &[
-            "footprint_length",
-            "footprint_width",
-            "contact_area",
-            "deflection",
-        ],
-        headline: &[
-            "footprint_length",
-            "footprint_width",
-            "contact_area",
-            "deflection",
-            "wall_time",
-        ],
-        run: tire_static,
-    },
-    Stage {
-        name: "tire-roll",
-        needs: &["prony-fit", "tire-static"],
-        inputs: |s| {
-            let op = &s.operating;
-            Ok(vec![
-                ("speed_m_s", op.speed_m_s.to_string()),
-                ("slip_ratio", op.slip_ratio.to_string()),
-                ("slip_angle_deg", op.slip_angle_deg.to_string()),
-                ("interface_mu", op.interface_mu().to_string()),
-            ])
-        },
-        writes: &[
-            "effective_rolling_radius",
-            "rolling_resistance_coefficient",
-            "longitudinal_slip_stiffness",
-            "cornering_stiffness",
-            "fx_over_fz",
-            "fy_over_fz",
-        ],
-        headline: &[
-            "effective_rolling_radius",
-            "rolling_resistance_coefficient",
-            "fx_over_fz",
-            "fy_over_fz",
-            "wall_time",
-        ],
-        run: tire_roll,
-    },
-    Stage {
         name: "hydroplane",
         needs: &[],
+        uses: &[],
         inputs: |s| Ok(vec![("inflation_pa", s.operating.inflation_pa.to_string())]),
         writes: &[
             "inflation_pressure",
@@ -222,7 +258,7 @@ pub const STAGES: &[Stage] = &[
 ];
 
 /// Stages of the design that are not built yet; a run names them instead of pretending.
-pub const NOT_BUILT: &[&str] = &["dissipate"];
+pub const NOT_BUILT: &[&str] = &[];
 
 /// The stage called `name`.
 pub fn stage(name: &str) -> Option<&'static Stage> {
@@ -317,32 +353,74 @@ fn pave_surface(call: &StageCall) -> StageResult {
     roadgrip_pavement::cli::run(&args).map_err(|e| e.to_string())
 }
 
-/// Stage 5 on the tire-mesh (and prony-fit) outputs, with the prescribed region sources of a
-/// rolling loss P = C_rr * F_z * V until the dissipation stage exists.
+/// Stage 5 on the tire-mesh (and prony-fit) outputs, with the heat sources the dissipation
+/// stage computed from the rolling tire when it ran, and otherwise the prescribed region
+/// sources of a rolling loss P = C_rr * F_z * V (a study of the thermal stage alone).
 fn tire_heat(call: &StageCall) -> StageResult {
     let op = &call.scenario.operating;
     let mesh_path = call.upstream.file("tire-mesh", TIRE_MESH).ok_or_else(|| {
         "tire-heat needs the cross-section mesh written by the tire-mesh stage, which has not run"
             .to_string()
     })?;
+    let computed = call.upstream.file("dissipate", HEAT_SOURCE);
     let power =
         roadgrip_thermal::sources::ROLLING_RESISTANCE_COEFFICIENT * op.load_n * op.speed_m_s;
+    let mut args = thermal_args(
+        op,
+        mesh_path.clone(),
+        call.upstream.file("prony-fit", MATERIAL),
+        call.dir.clone(),
+        call.plots,
+    );
+    match &computed {
+        Some(file) => args.source = Some(file.clone()),
+        None => args.region_source = Some(region_sources(&mesh_path, power)?),
+    }
+    let mut s = roadgrip_thermal::run(&args).map_err(|e| e.to_string())?;
+    if computed.is_none() {
+        s.num("prescribed_rolling_loss", power, "W");
+    }
+    Ok(s)
+}
+
+/// The thermal stage's arguments for the operating condition `op` on `mesh` (with the rubber's
+/// thermal constants from `material` when given), writing into `out`; the sources are the
+/// caller's.
+pub fn thermal_args(
+    op: &Operating,
+    mesh: PathBuf,
+    material: Option<PathBuf>,
+    out: PathBuf,
+    plots: bool,
+) -> roadgrip_thermal::Args {
     let c = |t: f64| format!("{t}C");
-    let args = roadgrip_thermal::Args {
-        region_source: Some(region_sources(&mesh_path, power)?),
-        mesh: mesh_path,
-        material: call.upstream.file("prony-fit", MATERIAL),
+    roadgrip_thermal::Args {
+        mesh,
+        material,
         ambient: Some(c(op.ambient_c)),
         pavement: Some(c(op.pavement_c)),
         air: Some(c(op.contained_air())),
         speed: Some(format!("{}m/s", op.speed_m_s)),
-        no_plots: !call.plots,
-        out: call.dir.clone(),
+        no_plots: !plots,
+        out,
         ..Default::default()
-    };
-    let mut s = roadgrip_thermal::run(&args).map_err(|e| e.to_string())?;
-    s.num("prescribed_rolling_loss", power, "W");
-    Ok(s)
+    }
+}
+
+/// Stage 4: the heat sources of the rolling tire (tire-roll's last point) on the tire-mesh
+/// stage's cross-section.
+fn dissipate(call: &StageCall) -> StageResult {
+    let rolling = call.upstream.file("tire-roll", ROLLING).ok_or_else(|| {
+        "dissipate needs the rolling state written by the tire-roll stage, which has not run"
+            .to_string()
+    })?;
+    let mesh = call.upstream.file("tire-mesh", TIRE_MESH).ok_or_else(|| {
+        "dissipate needs the cross-section mesh written by the tire-mesh stage, which has not run"
+            .to_string()
+    })?;
+    let mut cfg = roadgrip_dissipation::Config::new(rolling, mesh);
+    cfg.plots = call.plots;
+    roadgrip_dissipation::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
 /// The `--region-source` list of a rolling loss `power_w` on the mesh in `mesh_path`

@@ -3,6 +3,7 @@
 pub mod axisym;
 pub mod inp;
 pub mod material;
+pub mod section;
 pub mod shape;
 pub mod solid;
 pub mod sparse;

@@ -68,6 +68,27 @@ pub struct UnstructuredGrid {
 }
 
 impl UnstructuredGrid {
+    /// The cells of a tire cross-section in the (r, z) plane (x = r, y = z), with its region
+    /// index as cell data.
+    pub fn section(m: &roadgrip_state::tire_mesh::Mesh2d) -> Self {
+        use roadgrip_state::tire_mesh::Cell2d;
+        let mut g = UnstructuredGrid {
+            points: m.nodes.iter().map(|p| [p[0], p[1], 0.0]).collect(),
+            ..Default::default()
+        };
+        for c in &m.cells {
+            match c {
+                Cell2d::Quad(q) => g.push_cell(CellType::Quad, &q.map(|i| i as usize)),
+                Cell2d::Tri(t) => g.push_cell(CellType::Triangle, &t.map(|i| i as usize)),
+            }
+        }
+        g.cell_data.push(DataArray::scalar(
+            "region",
+            m.cell_region.iter().map(|&r| r as f64).collect(),
+        ));
+        g
+    }
+
     /// Append a cell; `nodes` must have as many entries as the type needs.
     pub fn push_cell(&mut self, ty: CellType, nodes: &[usize]) {
         assert_eq!(

@@ -130,6 +130,7 @@ pub fn state(
                     [(x[0] - xu[0]) / dt - v[0], (x[1] - xu[1]) / dt - v[1]]
                 },
                 sticking: cp.sticking,
+                friction_power_w: cp.friction_w,
             }
         })
         .collect();

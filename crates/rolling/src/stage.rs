@@ -12,7 +12,6 @@ use crate::problem::{Rolling, Rubber};
 use crate::steady::{figures, free_rolling, move_point, roll_up, PointFigures, Solver};
 use roadgrip_fem::material::{NeoHooke, Viscoelastic};
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
-use roadgrip_state::atomic::create_dir;
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -177,7 +176,8 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
             cfg.footprint.display()
         ))
     })?;
-    let mesh_path = dir.join(mesh_file);
+    // absolute, so the rolling state names it wherever it is read from
+    let mesh_path = std::fs::canonicalize(dir.join(mesh_file)).unwrap_or(dir.join(mesh_file));
     let mesh: Document<TireMesh> = read_document(&mesh_path)?;
     mesh.payload.validate(&mesh_path.display().to_string())?;
     prov.input(InputFile::hash(&mesh_path)?);
@@ -228,15 +228,7 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
         RubberTemperature::Field(path) => {
             let t: Document<Temperature> = read_document(path)?;
             prov.input(InputFile::hash(path)?);
-            let cells = &t.payload.element_temperature_c;
-            if cells.len() != mesh.payload.mesh2d.cells.len() {
-                return Err(Error::Input(format!(
-                    "{}: element_temperature_c has {} values, the mesh's section has {} cells",
-                    path.display(),
-                    cells.len(),
-                    mesh.payload.mesh2d.cells.len()
-                )));
-            }
+            let cells = section_temperatures(&t.payload, path, &mesh.payload, &mesh_path)?;
             let section = crate::section::section_cells(&mesh.payload)
                 .map_err(|e| Error::Input(format!("{}: {e}", mesh_path.display())))?;
             section.iter().map(|&c| cells[c as usize]).collect()
@@ -250,6 +242,51 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
         element_temperature_c,
         warnings,
     })
+}
+
+/// The temperature of each section cell of `mesh` (file `mesh_path`) from the temperature
+/// state `t` (file `path`): its own cells when it was solved on this mesh, else its cells
+/// averaged over each of ours by the overlaps of the two sections (a thermal mesh of the same
+/// tire, usually finer).
+fn section_temperatures(
+    t: &Temperature,
+    path: &Path,
+    mesh: &TireMesh,
+    mesh_path: &Path,
+) -> Result<Vec<f64>, Error> {
+    if t.mesh_name != mesh.name {
+        return Err(Error::Input(format!(
+            "{}: a temperature field of tire '{}', but the footprint's mesh is of '{}'",
+            path.display(),
+            t.mesh_name,
+            mesh.name
+        )));
+    }
+    let here = std::fs::canonicalize(mesh_path).ok();
+    if here.as_deref() == Some(Path::new(&t.mesh_file)) {
+        if t.element_temperature_c.len() != mesh.mesh2d.cells.len() {
+            return Err(Error::Input(format!(
+                "{}: element_temperature_c has {} values, the mesh's section has {} cells",
+                path.display(),
+                t.element_temperature_c.len(),
+                mesh.mesh2d.cells.len()
+            )));
+        }
+        return Ok(t.element_temperature_c.clone());
+    }
+    let theirs: Document<TireMesh> = read_document(Path::new(&t.mesh_file))?;
+    let cells = &theirs.payload.mesh2d.cells;
+    if t.element_temperature_c.len() != cells.len() {
+        return Err(Error::Input(format!(
+            "{}: element_temperature_c has {} values, its mesh {} has {} cells",
+            path.display(),
+            t.element_temperature_c.len(),
+            t.mesh_file,
+            cells.len()
+        )));
+    }
+    let map = roadgrip_fem::section::SectionMap::new(&mesh.mesh2d, &theirs.payload.mesh2d);
+    Ok(map.average(&t.element_temperature_c))
 }
 
 fn point_result(
@@ -297,7 +334,8 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     for w in &inp.warnings {
         eprintln!("tire-roll: warning: {w}");
     }
-    create_dir(out)?;
+    // two runs into one directory would mix their files
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-roll steady")?;
     let fp = &inp.footprint;
     let rubber0 = NeoHooke {
         g: fp.rubber_shear_modulus_pa,

@@ -87,6 +87,9 @@ pub struct ContactNode {
     /// Slip velocity of the tread against the road (x, y), m/s.
     pub slip_velocity_m_s: [f64; 2],
     pub sticking: bool,
+    /// Frictional power the node's contact area dissipates, W: the tangential traction times
+    /// the slip velocity over the area (thesis eq. 4.23's work rate).
+    pub friction_power_w: f64,
 }
 
 /// The energy one ring of elements (a cross-section cell revolved) loses per revolution.
@@ -135,7 +138,8 @@ pub struct Rolling {
 
 impl StateKind for Rolling {
     const SCHEMA: &'static str = "roadgrip.rolling";
-    const VERSION: u32 = 1;
+    /// 2: contact nodes carry their frictional power.
+    const VERSION: u32 = 2;
     fn check(&self, context: &str) -> Result<(), StateError> {
         self.validate(context)
     }

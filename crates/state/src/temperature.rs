@@ -124,6 +124,9 @@ pub struct AppliedBoundary {
 #[serde(deny_unknown_fields)]
 pub struct Temperature {
     pub mesh_name: String,
+    /// The tire mesh file the cells refer to (absolute), so a stage on another mesh of the
+    /// tire can carry the field over.
+    pub mesh_file: String,
     pub analysis: Analysis,
     /// "prescribed" or "computed": where the heat sources came from.
     pub source: String,
@@ -143,7 +146,8 @@ pub struct Temperature {
 
 impl StateKind for Temperature {
     const SCHEMA: &'static str = "roadgrip.temperature";
-    const VERSION: u32 = 1;
+    /// 2: the mesh file is named.
+    const VERSION: u32 = 2;
     /// Temperatures finite and above absolute zero.
     fn check(&self, context: &str) -> Result<(), StateError> {
         for (field, values) in [
@@ -174,6 +178,7 @@ mod tests {
     fn round_trip() {
         let t = Temperature {
             mesh_name: "m".into(),
+            mesh_file: "/m/tire_mesh.ron".into(),
             analysis: Analysis::Transient {
                 initial_c: 20.0,
                 until_s: 2500.0,

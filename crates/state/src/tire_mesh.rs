@@ -144,6 +144,28 @@ impl Mesh2d {
         self.node_sets.iter().find(|s| s.name == name)
     }
 
+    /// The corners of cell `cell` in (r, z), m, in the cell's node order.
+    pub fn corners(&self, cell: usize) -> Vec<[f64; 2]> {
+        let ids: &[u32] = match &self.cells[cell] {
+            Cell2d::Quad(n) => n,
+            Cell2d::Tri(n) => n,
+        };
+        ids.iter().map(|&n| self.nodes[n as usize]).collect()
+    }
+
+    /// The volume of cell `cell` revolved about the axle, m^3: V = 2 pi int r dA (Pappus),
+    /// with the polygon integral int r dA = 1/6 sum (r_i + r_j)(r_i z_j - r_j z_i) over the
+    /// edges i -> j (Green's theorem; exact for the straight-edged cells of a section).
+    pub fn revolved_volume(&self, cell: usize) -> f64 {
+        let p = self.corners(cell);
+        let mut int_r = 0.0;
+        for i in 0..p.len() {
+            let (a, b) = (p[i], p[(i + 1) % p.len()]);
+            int_r += (a[0] + b[0]) * (a[0] * b[1] - b[0] * a[1]);
+        }
+        std::f64::consts::TAU * (int_r / 6.0).abs()
+    }
+
     /// The two nodes of local edge `face` (1-based) of cell `cell`.
     pub fn edge_nodes(&self, cell: u32, face: u8) -> [u32; 2] {
         match self.cells[cell as usize] {
@@ -310,5 +332,19 @@ mod tests {
         m.mesh2d.nodes[2][1] = f64::NAN;
         let e = m.validate("m.ron").unwrap_err().to_string();
         assert!(e.contains("m.ron") && e.contains("mesh2d.nodes[2]"), "{e}");
+    }
+
+    #[test]
+    fn the_revolved_volume_of_a_square_ring_is_its_closed_form() {
+        // r from 0.30 to 0.31, z over 0.01: V = pi (r1^2 - r0^2) dz
+        let m = square();
+        let exact = std::f64::consts::PI * (0.31f64.powi(2) - 0.3f64.powi(2)) * 0.01;
+        let v = m.mesh2d.revolved_volume(0);
+        assert!((v - exact).abs() < 1e-15, "{v} vs {exact}");
+        // a triangle: the half below the diagonal, Pappus with the centroid's radius
+        let mut t = m.mesh2d.clone();
+        t.cells = vec![Cell2d::Tri([0, 1, 2])];
+        let tri = std::f64::consts::TAU * 0.5e-4 * (0.3 + 0.31 + 0.31) / 3.0;
+        assert!((t.revolved_volume(0) - tri).abs() < 1e-15);
     }
 }

@@ -24,7 +24,6 @@ pub mod model;
 mod output;
 pub mod probes;
 pub mod properties;
-pub mod raster;
 pub mod sample;
 pub mod sources;
 pub mod steady;

@@ -2,13 +2,13 @@
 //! the VTU of the section, and the pictures (temperature field over the section, region
 //! histories).
 
-use crate::raster::rasterise;
 use crate::Error;
-use roadgrip_fem::vtu::{CellType, DataArray, UnstructuredGrid};
+use roadgrip_fem::vtu::{DataArray, UnstructuredGrid};
+use roadgrip_plot::section::rasterise;
 use roadgrip_plot::{Chart, FieldImage, Series};
 use roadgrip_state::atomic::write_atomic;
 use roadgrip_state::temperature::{History, Temperature};
-use roadgrip_state::tire_mesh::{Cell2d, TireMesh};
+use roadgrip_state::tire_mesh::TireMesh;
 use std::fmt::Write;
 use std::path::Path;
 
@@ -51,17 +51,7 @@ pub fn history_csv(path: &Path, h: &History) -> Result<(), Error> {
 /// `temperature.vtu`: the section in the (r, z) plane (x = r, y = z) with nodal and element
 /// temperatures and region indices.
 pub fn vtu(path: &Path, mesh: &TireMesh, doc: &Temperature) -> Result<(), Error> {
-    let m = &mesh.mesh2d;
-    let mut g = UnstructuredGrid {
-        points: m.nodes.iter().map(|p| [p[0], p[1], 0.0]).collect(),
-        ..Default::default()
-    };
-    for c in &m.cells {
-        match c {
-            Cell2d::Quad(q) => g.push_cell(CellType::Quad, &q.map(|i| i as usize)),
-            Cell2d::Tri(t) => g.push_cell(CellType::Triangle, &t.map(|i| i as usize)),
-        }
-    }
+    let mut g = UnstructuredGrid::section(&mesh.mesh2d);
     g.point_data.push(DataArray::scalar(
         "temperature_c",
         doc.nodal_temperature_c.clone(),
@@ -69,10 +59,6 @@ pub fn vtu(path: &Path, mesh: &TireMesh, doc: &Temperature) -> Result<(), Error>
     g.cell_data.push(DataArray::scalar(
         "element_temperature_c",
         doc.element_temperature_c.clone(),
-    ));
-    g.cell_data.push(DataArray::scalar(
-        "region",
-        m.cell_region.iter().map(|&r| r as f64).collect(),
     ));
     Ok(g.write(path)?)
 }

@@ -452,7 +452,7 @@ fn key_stages(cases: &mut [Case], run: &[&'static Stage]) -> Result<(), ChainErr
                 message,
             })?;
             pairs.extend(inputs.into_iter().map(|(k, v)| (k.to_string(), v)));
-            for need in stage.needs {
+            for need in stage.needs.iter().chain(stage.uses) {
                 if let Some(k) = keys.get(need) {
                     pairs.push((format!("upstream.{need}"), k.clone()));
                 }

@@ -254,6 +254,10 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
     let p = su.mesh.mesh2d.nodes[peak_node];
     let doc = Temperature {
         mesh_name: su.mesh.name.clone(),
+        mesh_file: std::fs::canonicalize(&args.mesh)
+            .unwrap_or_else(|_| args.mesh.clone())
+            .display()
+            .to_string(),
         analysis,
         source: su.source.origin.label().to_string(),
         nodal_temperature_c: field,

@@ -1,7 +1,8 @@
-//! Sampling a nodal field of the cross-section on a regular grid for a colour map: each cell
-//! is split into triangles (a quad along its 1-3 diagonal) and the field interpolated linearly
-//! (barycentric) at every grid point inside; grid points outside the section are NaN. The grid
-//! has the axial coordinate z along x and the radius r along y.
+//! Sampling a field of the tire cross-section on a regular grid for a colour map: each cell is
+//! split into triangles (a quad along its 1-3 diagonal); a nodal field is interpolated linearly
+//! (barycentric) at every grid point inside, a per-cell field is constant over its cell; grid
+//! points outside the section are NaN. The grid has the axial coordinate z along x and the
+//! radius r along y.
 
 use roadgrip_state::tire_mesh::{Cell2d, Mesh2d};
 
@@ -17,6 +18,20 @@ pub struct Raster {
 
 /// Sample nodal `values` of `mesh` on a grid `nx` points wide (height from the aspect ratio).
 pub fn rasterise(mesh: &Mesh2d, values: &[f64], nx: usize) -> Raster {
+    sample(mesh, nx, |_, n, l| {
+        l[0] * values[n[0]] + l[1] * values[n[1]] + l[2] * values[n[2]]
+    })
+}
+
+/// Sample per-cell `values` of `mesh` (one per cell, constant over it) on a grid `nx` points
+/// wide.
+pub fn rasterise_cells(mesh: &Mesh2d, values: &[f64], nx: usize) -> Raster {
+    sample(mesh, nx, |c, _, _| values[c])
+}
+
+/// The grid of `mesh`, `nx` points wide, with `value(cell, triangle nodes, barycentric
+/// coordinates)` at every grid point inside a cell.
+fn sample(mesh: &Mesh2d, nx: usize, value: impl Fn(usize, [usize; 3], [f64; 3]) -> f64) -> Raster {
     let (mut z0, mut z1, mut r0, mut r1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
@@ -34,9 +49,8 @@ pub fn rasterise(mesh: &Mesh2d, values: &[f64], nx: usize) -> Raster {
     let ny = ((nx as f64 * hgt / w).round() as usize).clamp(2, 4 * nx);
     let (dz, dr) = (w / nx as f64, hgt / ny as f64);
     let mut out = vec![f64::NAN; nx * ny];
-    let mut tri = |a: usize, b: usize, c: usize| {
+    let mut tri = |cell: usize, a: usize, b: usize, c: usize| {
         let p = [mesh.nodes[a], mesh.nodes[b], mesh.nodes[c]];
-        let v = [values[a], values[b], values[c]];
         let det =
             (p[1][1] - p[0][1]) * (p[2][0] - p[0][0]) - (p[2][1] - p[0][1]) * (p[1][0] - p[0][0]);
         if det == 0.0 {
@@ -64,18 +78,18 @@ pub fn rasterise(mesh: &Mesh2d, values: &[f64], nx: usize) -> Raster {
                 let l0 = 1.0 - l1 - l2;
                 let tol = -1e-9;
                 if l0 >= tol && l1 >= tol && l2 >= tol {
-                    out[j * nx + i] = l0 * v[0] + l1 * v[1] + l2 * v[2];
+                    out[j * nx + i] = value(cell, [a, b, c], [l0, l1, l2]);
                 }
             }
         }
     };
-    for c in &mesh.cells {
+    for (k, c) in mesh.cells.iter().enumerate() {
         match *c {
             Cell2d::Quad(q) => {
-                tri(q[0] as usize, q[1] as usize, q[2] as usize);
-                tri(q[0] as usize, q[2] as usize, q[3] as usize);
+                tri(k, q[0] as usize, q[1] as usize, q[2] as usize);
+                tri(k, q[0] as usize, q[2] as usize, q[3] as usize);
             }
-            Cell2d::Tri(t) => tri(t[0] as usize, t[1] as usize, t[2] as usize),
+            Cell2d::Tri(t) => tri(k, t[0] as usize, t[1] as usize, t[2] as usize),
         }
     }
     Raster {
@@ -121,5 +135,34 @@ mod tests {
             }
         }
         assert!(inside > 150 && outside > 150, "{inside} {outside}");
+    }
+
+    #[test]
+    fn a_cell_field_is_constant_over_each_cell() {
+        // two triangles side by side in z: values 1 and 2
+        let mesh = Mesh2d {
+            nodes: vec![[0.2, 0.0], [0.3, 0.0], [0.3, 0.1], [0.2, 0.1]],
+            cells: vec![Cell2d::Tri([0, 1, 2]), Cell2d::Tri([0, 2, 3])],
+            cell_region: vec![0, 0],
+            ..Default::default()
+        };
+        let r = rasterise_cells(&mesh, &[1.0, 2.0], 20);
+        let dz = (r.z_range.1 - r.z_range.0) / r.nx as f64;
+        let dr = (r.r_range.1 - r.r_range.0) / r.ny as f64;
+        for j in 0..r.ny {
+            for i in 0..r.nx {
+                let z = r.z_range.0 + (i as f64 + 0.5) * dz;
+                let rr = r.r_range.0 + (j as f64 + 0.5) * dr;
+                // cell 0 lies below the diagonal from (r, z) = (0.2, 0) to (0.3, 0.1)
+                let expect = if rr - 0.2 > z + 1e-9 {
+                    1.0
+                } else if rr - 0.2 < z - 1e-9 {
+                    2.0
+                } else {
+                    continue;
+                };
+                assert_eq!(r.values[j * r.nx + i], expect, "at r {rr}, z {z}");
+            }
+        }
     }
 }
