@@ -222,6 +222,7 @@ fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass()
     };
     let opts = LoopOptions {
         max_passes: 4,
+        relaxation: 0.5,
         quiet: true,
         plots: false,
     };

@@ -57,6 +57,10 @@ enum Command {
         /// Passes run at most (at least 2).
         #[arg(long, default_value_t = roadgrip_chain::thermo_loop::DEFAULT_MAX_PASSES)]
         max_passes: usize,
+        /// Share of the step to the temperature a pass produced that the next pass takes
+        /// (0-1; 1: the plain staggered iteration).
+        #[arg(long, default_value_t = roadgrip_chain::thermo_loop::DEFAULT_RELAXATION)]
+        relaxation: f64,
         /// No progress on stderr.
         #[arg(long)]
         quiet: bool,
@@ -168,11 +172,13 @@ fn main() -> ExitCode {
             scenario,
             out,
             max_passes,
+            relaxation,
             quiet,
             no_plots,
         } => {
             let opts = roadgrip_chain::thermo_loop::LoopOptions {
                 max_passes,
+                relaxation,
                 quiet,
                 plots: !no_plots,
             };

@@ -15,7 +15,9 @@
 //! cool-down (sources off at that time, back to 5 % of the rise) in `DIR/warm-up` and
 //! `DIR/cool-down` (thesis 4.4.1-4.4.2).
 //!
-//! The first pass rolls the rubber at the footprint's temperature. Friction here is that of the
+//! The first pass rolls the rubber at the footprint's temperature; each later pass at its
+//! predecessor's rubber temperature moved by the share `relaxation` towards the temperature
+//! that pass produced (`pass-N/rubber_temperature.csv`). Friction here is that of the
 //! steady-rolling tire on the smooth road at the interface mu; the hysteretic friction on
 //! texture comes from the transient stage once it exists.
 
@@ -24,6 +26,7 @@ use crate::stages::{self, thermal_args, StageCall};
 use crate::ChainError;
 use roadgrip_plot::{Chart, Series};
 use roadgrip_rolling::stage::RubberTemperature;
+use roadgrip_state::footprint::Footprint;
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::operating::Operating;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -41,7 +44,12 @@ pub const TEMPERATURE_TOLERANCE_K: f64 = 0.5;
 /// A change of mu_x below this between two passes has settled.
 pub const MU_TOLERANCE: f64 = 0.005;
 /// Passes run at most (the first has no predecessor to compare with).
-pub const DEFAULT_MAX_PASSES: usize = 6;
+pub const DEFAULT_MAX_PASSES: usize = 8;
+/// Default relaxation of the temperature fed back: half the step. The loss of a Prony series
+/// with a few terms is far from monotonic in temperature at a fixed frequency (the thesis'
+/// Table 2.1 card: G'' at 60 Hz is 0.19, 0.79, 0.07 MPa at 20, 40, 60 C), so the plain
+/// iteration overshoots and oscillates; the relaxed one follows the warm-up in pseudo-time.
+pub const DEFAULT_RELAXATION: f64 = 0.5;
 
 /// The files a loop's passes read, made once by the upstream stages.
 #[derive(Debug, Clone)]
@@ -56,6 +64,9 @@ pub struct LoopInputs {
 #[derive(Debug, Clone)]
 pub struct LoopOptions {
     pub max_passes: usize,
+    /// The share omega of the step from a pass's rubber temperature to the temperature it
+    /// produced that the next pass takes, in (0, 1]: 1 is the plain staggered iteration.
+    pub relaxation: f64,
     pub quiet: bool,
     pub plots: bool,
 }
@@ -64,6 +75,7 @@ impl Default for LoopOptions {
     fn default() -> Self {
         LoopOptions {
             max_passes: DEFAULT_MAX_PASSES,
+            relaxation: DEFAULT_RELAXATION,
             quiet: false,
             plots: true,
         }
@@ -110,6 +122,15 @@ fn stage_error(stage: &str, e: impl ToString) -> ChainError {
         stage: stage.into(),
         message: e.to_string(),
     }
+}
+
+/// The temperatures of `rubber_temperature.csv` (`cell,temperature_c`), if it can be read.
+fn read_cells(path: &Path) -> Option<Vec<f64>> {
+    let text = std::fs::read_to_string(path).ok()?;
+    text.lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1)?.trim().parse().ok())
+        .collect()
 }
 
 /// The states of a pass in `dir`, if all three are complete.
@@ -238,22 +259,60 @@ pub fn passes(
         stages: Vec::new(),
     };
     let mut last: Option<(Rolling, HeatSource, Temperature)> = None;
+    // the rubber's temperature per thermal cell that the pass rolls with (None: the
+    // footprint's, uniform)
+    let mut rubber: Option<Vec<f64>> = None;
+    let footprint_c = read_document::<Footprint>(&inputs.footprint)?
+        .payload
+        .temperature_c;
     for n in 1..=opts.max_passes.max(1) {
         let dir = out.join(format!("pass-{n}"));
-        let temperature = match &last {
-            None => RubberTemperature::Footprint,
-            Some(_) => RubberTemperature::Field(
-                out.join(format!("pass-{}", n - 1))
-                    .join("tire-heat")
-                    .join("temperature.ron"),
-            ),
+        if let Some((_, _, t)) = &last {
+            // T_in <- T_in + omega (T_out - T_in): the relaxed staggered iteration
+            let before = rubber.unwrap_or_else(|| vec![footprint_c; t.element_temperature_c.len()]);
+            rubber = Some(
+                before
+                    .iter()
+                    .zip(&t.element_temperature_c)
+                    .map(|(a, b)| a + opts.relaxation * (b - a))
+                    .collect(),
+            );
+        }
+        // a pass left by an earlier run is read back only if it rolled the same rubber
+        let input = dir.join("rubber_temperature.csv");
+        let same_input = match &rubber {
+            None => true,
+            Some(cells) => read_cells(&input).is_some_and(|old| {
+                old.len() == cells.len() && old.iter().zip(cells).all(|(a, b)| (a - b).abs() < 1e-9)
+            }),
         };
-        let (states, reused) = match completed_pass(&dir) {
+        let (states, reused) = match completed_pass(&dir).filter(|_| same_input) {
             Some(s) => (s, true),
-            None => (
-                run_pass(inputs, &dir, temperature, opts, &mut result.stages)?,
-                false,
-            ),
+            None => {
+                if !same_input && dir.exists() {
+                    // states of another rubber temperature (another relaxation, say)
+                    std::fs::remove_dir_all(&dir)
+                        .map_err(|e| stage_error("loop", format!("{}: {e}", dir.display())))?;
+                }
+                let temperature = match &rubber {
+                    None => RubberTemperature::Footprint,
+                    Some(cells) => {
+                        let mut table = Table::new(&["cell", "temperature_c"]);
+                        for (c, t) in cells.iter().enumerate() {
+                            table.push(&[c as f64, *t]);
+                        }
+                        table.write(&input)?;
+                        RubberTemperature::Cells {
+                            mesh: inputs.mesh.clone(),
+                            cells_c: cells.clone(),
+                        }
+                    }
+                };
+                (
+                    run_pass(inputs, &dir, temperature, opts, &mut result.stages)?,
+                    false,
+                )
+            }
         };
         let before = last
             .as_ref()
@@ -406,6 +465,15 @@ pub fn run_loop(
     opts: &LoopOptions,
 ) -> Result<LoopResult, ChainError> {
     let start = Instant::now();
+    if !(opts.relaxation > 0.0 && opts.relaxation <= 1.0) {
+        return Err(stage_error(
+            "loop",
+            format!(
+                "--relaxation {}: the share of the temperature step lies in (0, 1]",
+                opts.relaxation
+            ),
+        ));
+    }
     if opts.max_passes < 2 {
         return Err(stage_error(
             "loop",
@@ -418,7 +486,9 @@ pub fn run_loop(
     let (scenario, input) = crate::run::load_scenario(scenario_path)?;
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "roadgrip loop")?;
     let mut prov = ProvenanceBuilder::new("roadgrip loop", env!("CARGO_PKG_VERSION"));
-    prov.input(input).parameter("max_passes", opts.max_passes);
+    prov.input(input)
+        .parameter("max_passes", opts.max_passes)
+        .parameter("relaxation", opts.relaxation);
     let mut record = RunRecord {
         scenario: scenario.name.clone(),
         operating: scenario.operating.clone(),

@@ -5,7 +5,7 @@
 use crate::stage::{Error, Sources};
 use roadgrip_fem::vtu::{DataArray, UnstructuredGrid};
 use roadgrip_plot::section::rasterise_cells;
-use roadgrip_plot::{Chart, FieldImage, Series};
+use roadgrip_plot::{Chart, Series};
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::rolling::Rolling;
 use roadgrip_state::summary::Summary;
@@ -158,25 +158,16 @@ fn vtu(path: &Path, mesh: &TireMesh, heat: &HeatSource) -> Result<(), Error> {
 /// `tread_flux.png/svg` (the frictional flux into the tread across its width).
 fn pictures(out: &Path, mesh: &TireMesh, src: &Sources) -> Result<(), Error> {
     let kw: Vec<f64> = src.heat.volumetric_w_m3.iter().map(|q| q * 1e-3).collect();
-    let r = rasterise_cells(&mesh.mesh2d, &kw, 480);
-    FieldImage {
-        title: format!(
-            "dashpot heat rate, {:.1} W in all (thesis eq. 4.40)",
-            src.heat.total_volumetric_w
-        ),
-        values: &r.values,
-        nx: r.nx,
-        ny: r.ny,
-        extent: (
-            (r.z_range.0 * 1e3, r.z_range.1 * 1e3),
-            (r.r_range.0 * 1e3, r.r_range.1 * 1e3),
-        ),
-        x_label: "z, axial (mm)".into(),
-        y_label: "r, radius (mm)".into(),
-        value_label: "heat rate (kW/m^3)".into(),
-    }
-    .write(&out.join("heat_rate_field"))
-    .map_err(|e| Error::Input(e.to_string()))?;
+    rasterise_cells(&mesh.mesh2d, &kw, 480)
+        .image(
+            &format!(
+                "dashpot heat rate, {:.1} W in all (thesis eq. 4.40)",
+                src.heat.total_volumetric_w
+            ),
+            "heat rate (kW/m^3)",
+        )
+        .write(&out.join("heat_rate_field"))
+        .map_err(|e| Error::Input(e.to_string()))?;
     let mut profile: Vec<(f64, f64)> = src
         .tread
         .face_z_m

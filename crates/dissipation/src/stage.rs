@@ -206,46 +206,8 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
 }
 
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
     use super::*;
-    use roadgrip_state::rolling::{EnergyBalance, OperatingPoint, PointResult, Wrench};
-
-    /// A small rolling state: one point at 20 m/s, 60 rad/s, no rings or contact.
-    pub fn rolling_state() -> Rolling {
-        let point = PointResult {
-            operating: OperatingPoint {
-                speed_m_s: 20.0,
-                omega_rad_s: 60.0,
-                slip_ratio: 0.0,
-                slip_angle_deg: 0.0,
-                load_n: 4000.0,
-                inflation_pa: 2e5,
-                mu: 1.0,
-                temperature_c: 25.0,
-            },
-            wrench: Wrench::default(),
-            axle_torque_nm: 0.0,
-            rolling_resistance_n: 16.0,
-            energy: EnergyBalance::default(),
-            loaded_radius_m: 0.3,
-            newton_iterations: 3,
-            converged: true,
-        };
-        Rolling {
-            tire: "t".into(),
-            mesh_file: "tire_mesh.ron".into(),
-            material: "m".into(),
-            result: point.clone(),
-            points: vec![point],
-            free_rolling_omega_rad_s: Some(60.0),
-            effective_rolling_radius_m: Some(1.0 / 3.0),
-            element_energy_per_revolution_j: vec![],
-            rings: vec![],
-            contact: vec![],
-            deformed_nodes_m: vec![],
-            definitions: String::new(),
-        }
-    }
 
     #[test]
     fn test_impossible_effusivities_are_refused_before_any_work() {

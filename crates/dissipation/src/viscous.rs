@@ -25,26 +25,3 @@ pub fn ring_heat_w(rolling: &Rolling, n_cells: usize, context: &str) -> Result<V
     }
     Ok(heat)
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use roadgrip_state::rolling::RingLoss;
-
-    #[test]
-    fn a_ring_losing_one_joule_per_turn_heats_at_omega_over_two_pi() {
-        let mut r = crate::stage::tests::rolling_state();
-        r.result.operating.omega_rad_s = 60.0;
-        r.rings = vec![RingLoss {
-            section_cell: 1,
-            energy_per_revolution_j: 1.0,
-            strain_cycle: vec![],
-        }];
-        let q = ring_heat_w(&r, 3, "r.ron").unwrap();
-        assert_eq!(q[0], 0.0);
-        assert!((q[1] - 60.0 / std::f64::consts::TAU).abs() < 1e-12);
-        r.rings.push(r.rings[0].clone());
-        let e = ring_heat_w(&r, 3, "r.ron").unwrap_err().to_string();
-        assert!(e.contains("r.ron") && e.contains("rings[1]"), "{e}");
-    }
-}

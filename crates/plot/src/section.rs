@@ -4,6 +4,7 @@
 //! points outside the section are NaN. The grid has the axial coordinate z along x and the
 //! radius r along y.
 
+use crate::FieldImage;
 use roadgrip_state::tire_mesh::{Cell2d, Mesh2d};
 
 /// A sampled field: `values[j * nx + i]` at z = z0 + (i + 1/2) dz, r = r0 + (j + 1/2) dr.
@@ -14,6 +15,25 @@ pub struct Raster {
     pub z_range: (f64, f64),
     pub r_range: (f64, f64),
     pub values: Vec<f64>,
+}
+
+impl Raster {
+    /// The raster as a colour map with axes in mm (z across, r up).
+    pub fn image<'a>(&'a self, title: &str, value_label: &str) -> FieldImage<'a> {
+        FieldImage {
+            title: title.to_string(),
+            values: &self.values,
+            nx: self.nx,
+            ny: self.ny,
+            extent: (
+                (self.z_range.0 * 1e3, self.z_range.1 * 1e3),
+                (self.r_range.0 * 1e3, self.r_range.1 * 1e3),
+            ),
+            x_label: "z, axial (mm)".into(),
+            y_label: "r, radius (mm)".into(),
+            value_label: value_label.to_string(),
+        }
+    }
 }
 
 /// Sample nodal `values` of `mesh` on a grid `nx` points wide (height from the aspect ratio).

@@ -32,6 +32,8 @@ pub enum RubberTemperature {
     Uniform(f64),
     /// Per cross-section cell, from a `temperature` state (tire-heat).
     Field(PathBuf),
+    /// Per cell of the section of the tire mesh `mesh` (the thermal stage's), degC.
+    Cells { mesh: PathBuf, cells_c: Vec<f64> },
 }
 
 /// Everything a steady-rolling run needs (SI).
@@ -228,10 +230,28 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
         RubberTemperature::Field(path) => {
             let t: Document<Temperature> = read_document(path)?;
             prov.input(InputFile::hash(path)?);
-            let cells = section_temperatures(&t.payload, path, &mesh.payload, &mesh_path)?;
-            let section = crate::section::section_cells(&mesh.payload)
-                .map_err(|e| Error::Input(format!("{}: {e}", mesh_path.display())))?;
-            section.iter().map(|&c| cells[c as usize]).collect()
+            let t = t.payload;
+            let source = Path::new(&t.mesh_file);
+            let context = path.display().to_string();
+            let cells = section_temperatures(
+                &t.element_temperature_c,
+                source,
+                &t.mesh_name,
+                &context,
+                &mesh.payload,
+                &mesh_path,
+            )?;
+            per_element(&cells, &mesh.payload, &mesh_path)?
+        }
+        RubberTemperature::Cells {
+            mesh: source,
+            cells_c,
+        } => {
+            let name = read_document::<TireMesh>(source)?.payload.name;
+            let context = "the rubber's temperatures".to_string();
+            let cells =
+                section_temperatures(cells_c, source, &name, &context, &mesh.payload, &mesh_path)?;
+            per_element(&cells, &mesh.payload, &mesh_path)?
         }
     };
     Ok(Inputs {
@@ -244,49 +264,51 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
     })
 }
 
-/// The temperature of each section cell of `mesh` (file `mesh_path`) from the temperature
-/// state `t` (file `path`): its own cells when it was solved on this mesh, else its cells
+/// The temperature of each 3D element of `mesh` (file `mesh_path`) from one per section cell.
+fn per_element(cells: &[f64], mesh: &TireMesh, mesh_path: &Path) -> Result<Vec<f64>, Error> {
+    let section = crate::section::section_cells(mesh)
+        .map_err(|e| Error::Input(format!("{}: {e}", mesh_path.display())))?;
+    Ok(section.iter().map(|&c| cells[c as usize]).collect())
+}
+
+/// The temperature of each section cell of `mesh` (file `mesh_path`) from `values`, one per
+/// cell of the section of the tire mesh in `source` (of tire `name`; `context` names where the
+/// values come from): the values themselves when they are of this mesh, else their cells
 /// averaged over each of ours by the overlaps of the two sections (a thermal mesh of the same
 /// tire, usually finer).
 fn section_temperatures(
-    t: &Temperature,
-    path: &Path,
+    values: &[f64],
+    source: &Path,
+    name: &str,
+    context: &str,
     mesh: &TireMesh,
     mesh_path: &Path,
 ) -> Result<Vec<f64>, Error> {
-    if t.mesh_name != mesh.name {
+    if name != mesh.name {
         return Err(Error::Input(format!(
-            "{}: a temperature field of tire '{}', but the footprint's mesh is of '{}'",
-            path.display(),
-            t.mesh_name,
+            "{context}: a temperature field of tire '{name}', but the footprint's mesh is of '{}'",
             mesh.name
         )));
     }
-    let here = std::fs::canonicalize(mesh_path).ok();
-    if here.as_deref() == Some(Path::new(&t.mesh_file)) {
-        if t.element_temperature_c.len() != mesh.mesh2d.cells.len() {
-            return Err(Error::Input(format!(
-                "{}: element_temperature_c has {} values, the mesh's section has {} cells",
-                path.display(),
-                t.element_temperature_c.len(),
-                mesh.mesh2d.cells.len()
-            )));
-        }
-        return Ok(t.element_temperature_c.clone());
-    }
-    let theirs: Document<TireMesh> = read_document(Path::new(&t.mesh_file))?;
-    let cells = &theirs.payload.mesh2d.cells;
-    if t.element_temperature_c.len() != cells.len() {
+    let same = std::fs::canonicalize(mesh_path).ok() == std::fs::canonicalize(source).ok();
+    let theirs = if same {
+        None
+    } else {
+        Some(read_document::<TireMesh>(source)?.payload)
+    };
+    let section = theirs.as_ref().map_or(&mesh.mesh2d, |m| &m.mesh2d);
+    if values.len() != section.cells.len() {
         return Err(Error::Input(format!(
-            "{}: element_temperature_c has {} values, its mesh {} has {} cells",
-            path.display(),
-            t.element_temperature_c.len(),
-            t.mesh_file,
-            cells.len()
+            "{context}: {} temperatures, but the section of {} has {} cells",
+            values.len(),
+            source.display(),
+            section.cells.len()
         )));
     }
-    let map = roadgrip_fem::section::SectionMap::new(&mesh.mesh2d, &theirs.payload.mesh2d);
-    Ok(map.average(&t.element_temperature_c))
+    Ok(match &theirs {
+        None => values.to_vec(),
+        Some(m) => roadgrip_fem::section::SectionMap::new(&mesh.mesh2d, &m.mesh2d).average(values),
+    })
 }
 
 fn point_result(

@@ -5,7 +5,7 @@
 use crate::Error;
 use roadgrip_fem::vtu::{DataArray, UnstructuredGrid};
 use roadgrip_plot::section::rasterise;
-use roadgrip_plot::{Chart, FieldImage, Series};
+use roadgrip_plot::{Chart, Series};
 use roadgrip_state::atomic::write_atomic;
 use roadgrip_state::temperature::{History, Temperature};
 use roadgrip_state::tire_mesh::TireMesh;
@@ -65,22 +65,9 @@ pub fn vtu(path: &Path, mesh: &TireMesh, doc: &Temperature) -> Result<(), Error>
 
 /// `temperature_field.png/svg`: the field rasterised over the section.
 pub fn field_plot(stem: &Path, mesh: &TireMesh, t: &[f64], title: &str) -> Result<(), Error> {
-    let r = rasterise(&mesh.mesh2d, t, 480);
-    let mm: Vec<f64> = r.values.clone();
-    FieldImage {
-        title: title.to_string(),
-        values: &mm,
-        nx: r.nx,
-        ny: r.ny,
-        extent: (
-            (r.z_range.0 * 1e3, r.z_range.1 * 1e3),
-            (r.r_range.0 * 1e3, r.r_range.1 * 1e3),
-        ),
-        x_label: "z, axial (mm)".into(),
-        y_label: "r, radius (mm)".into(),
-        value_label: "temperature (C)".into(),
-    }
-    .write(stem)?;
+    rasterise(&mesh.mesh2d, t, 480)
+        .image(title, "temperature (C)")
+        .write(stem)?;
     Ok(())
 }
 
