@@ -5,7 +5,7 @@
 //! repo read them; then the dissipation stage turns the rolling state into heat sources on the
 //! thermal mesh's section and the thermal stage solves with them.
 
-use roadgrip_chain::thermo_loop::{passes, LoopInputs, LoopOptions};
+use roadgrip_chain::thermo_loop::{passes, warm_up, LoopInputs, LoopOptions};
 use roadgrip_chain::TireMesher;
 use roadgrip_dissipation::{run as dissipate, Config as DissipationConfig};
 use roadgrip_rolling::stage::{run as roll, Config};
@@ -255,6 +255,23 @@ fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass()
         "{} {}",
         rolled(1),
         rolled(2)
+    );
+    // the warm-up and cool-down on the last pass's sources: the tread rises to 95 % of its
+    // steady rise within the hour and comes back down after the stop; the distance is the
+    // time at the speed
+    let w = warm_up(
+        &inputs,
+        &out.join("pass-2/dissipate/heat_source.ron"),
+        &out,
+        false,
+    )
+    .unwrap();
+    let t95 = w.time_s.expect("the tread reaches 95 % of its rise");
+    assert!(t95 > 10.0 && t95 < 3600.0, "{w:?}");
+    assert!((w.distance_m.unwrap() - t95 * 70.0 / 3.6).abs() < 1e-6 * t95 * 20.0);
+    assert!(
+        w.cool_down_s.is_some_and(|t| t > 10.0 && t < 3600.0),
+        "{w:?}"
     );
     // a second run reads the complete passes back
     let again = passes(&inputs, &out, &opts).unwrap();

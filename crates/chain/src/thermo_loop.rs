@@ -12,8 +12,8 @@
 //! `run.ron`. A pass whose three states are complete is read back, not recomputed, so an
 //! interrupted loop resumes where it stopped. After the passes, the warm-up (the last pass's
 //! sources switched on at the ambient temperature, to 95 % of the tread's steady rise) and the
-//! cool-down (sources off at that time, back to 5 % of the rise) in `DIR/warm-up` and
-//! `DIR/cool-down` (thesis 4.4.1-4.4.2).
+//! cool-down (sources off at that time, 95 % of the way down to the sources-off steady state)
+//! in `DIR/warm-up`, `DIR/cool-down` and `DIR/sources-off` (thesis 4.4.1-4.4.2).
 //!
 //! The first pass rolls the rubber at the footprint's temperature; each later pass at its
 //! predecessor's rubber temperature moved by the share `relaxation` towards the temperature
@@ -27,7 +27,7 @@ use crate::ChainError;
 use roadgrip_plot::{Chart, Series};
 use roadgrip_rolling::stage::RubberTemperature;
 use roadgrip_state::footprint::Footprint;
-use roadgrip_state::heat_source::HeatSource;
+use roadgrip_state::heat_source::{HeatSource, SourceOrigin};
 use roadgrip_state::operating::Operating;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::rolling::Rolling;
@@ -356,8 +356,8 @@ pub struct WarmUp {
     pub time_s: Option<f64>,
     /// The distance rolled in that time, m.
     pub distance_m: Option<f64>,
-    /// After the sources stop at the warm-up time, the time until the tread's rise has fallen
-    /// to 5 % of what it was at the stop, s.
+    /// After the sources stop at the warm-up time, the time until the tread has come 95 % of
+    /// the way down to its temperature with the sources off, s.
     pub cool_down_s: Option<f64>,
 }
 
@@ -365,9 +365,48 @@ pub struct WarmUp {
 /// stop, s.
 const TRANSIENT_SPAN_S: f64 = 3600.0;
 
+/// The tread's mean temperature with the sources off (the steady state a cool-down tends to:
+/// above the ambient when the pavement or the contained air is warmer), from a steady solve
+/// with the sources of `heat_source` set to zero, in `out/sources-off`.
+fn sources_off(
+    inputs: &LoopInputs,
+    heat_source: &Path,
+    out: &Path,
+    plots: bool,
+) -> Result<f64, ChainError> {
+    let dir = out.join("sources-off");
+    let mut doc = read_document::<HeatSource>(heat_source)?;
+    let h = &mut doc.payload;
+    h.volumetric_w_m3.iter_mut().for_each(|q| *q = 0.0);
+    h.surface_flux.clear();
+    h.total_volumetric_w = 0.0;
+    h.total_surface_w = 0.0;
+    h.origin = SourceOrigin::Computed {
+        program: "roadgrip loop: the sources switched off".into(),
+    };
+    let file = dir.join("heat_source_off.ron");
+    write_document(&file, &doc)?;
+    let mut a = thermal_args(
+        &inputs.operating,
+        inputs.mesh.clone(),
+        Some(inputs.material.clone()),
+        dir.clone(),
+        plots,
+    );
+    a.source = Some(file);
+    a.quiet = true;
+    roadgrip_thermal::run(&a).map_err(|e| stage_error("sources-off", e))?;
+    let t = read_document::<Temperature>(&dir.join("temperature.ron"))?.payload;
+    t.averages
+        .iter()
+        .find(|r| r.name == "TREAD")
+        .map(|r| r.temperature_c)
+        .ok_or_else(|| stage_error("sources-off", "the section has no TREAD region"))
+}
+
 /// The warm-up (sources of the last pass on from the ambient temperature) and the cool-down
 /// (sources off at the warm-up time) of the tire, in `out/warm-up` and `out/cool-down`.
-fn warm_up(
+pub fn warm_up(
     inputs: &LoopInputs,
     heat_source: &Path,
     out: &Path,
@@ -400,14 +439,16 @@ fn warm_up(
     let cool_down_s = match time_s {
         None => None,
         Some(stop) => {
+            let off = sources_off(inputs, heat_source, out, plots)?;
             let cool = transient("cool-down", stop + TRANSIENT_SPAN_S, Some(stop))?;
             cool.history.as_ref().and_then(|h| {
                 let col = &h.columns.iter().find(|(n, _)| n == "TREAD")?.1;
                 let k0 = h.time_s.iter().position(|&t| t >= stop)?;
-                let rise0 = col[k0] - op.ambient_c;
-                (k0..col.len())
-                    .find(|&k| col[k] - op.ambient_c <= 0.05 * rise0)
-                    .map(|k| h.time_s[k] - stop)
+                let target = off + 0.05 * (col[k0] - off);
+                (k0 + 1..col.len()).find(|&k| col[k] <= target).map(|k| {
+                    let f = (col[k - 1] - target) / (col[k - 1] - col[k]);
+                    h.time_s[k - 1] + f * (h.time_s[k] - h.time_s[k - 1]) - stop
+                })
             })
         }
     };
