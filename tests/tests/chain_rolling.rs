@@ -228,13 +228,13 @@ fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass()
     };
     let out = dir.join("loop");
     let r = passes(&inputs, &out, &opts).unwrap();
-    // the rubber does not feel the temperatures of pass 1, so pass 2 repeats it: settled at
-    // the first comparison
+    // the rubber does not feel the temperatures of pass 1, so pass 2 (started from pass 1's
+    // free rolling) finds it again, to the solver's tolerance: settled at the first comparison
     assert!(r.settled, "{:?}", r.passes);
     assert_eq!(r.passes.len(), 2);
     let p = &r.passes[1];
-    assert!(p.temperature_change_k.unwrap() < 1e-6, "{p:?}");
-    assert!(p.mu_change.unwrap().abs() < 1e-9, "{p:?}");
+    assert!(p.temperature_change_k.unwrap() < 0.1, "{p:?}");
+    assert!(p.mu_change.unwrap().abs() < 2e-4, "{p:?}");
     // the dissipated heat warms the tread above the air and road
     assert!(
         r.passes[0].heat_total_w > 0.0 && r.passes[0].tire_band_c > 25.0,

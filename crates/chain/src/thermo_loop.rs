@@ -147,6 +147,7 @@ fn run_pass(
     inputs: &LoopInputs,
     dir: &Path,
     temperature: RubberTemperature,
+    start: Option<PathBuf>,
     opts: &LoopOptions,
     stages: &mut Vec<StageRecord>,
 ) -> Result<(Rolling, HeatSource, Temperature), ChainError> {
@@ -176,6 +177,7 @@ fn run_pass(
         roll.slip_angles_deg = vec![op.slip_angle_deg];
     }
     roll.temperature = temperature;
+    roll.start = start;
     roll.quiet = opts.quiet;
     roll.plots = opts.plots;
     let roll_dir = dir.join("tire-roll");
@@ -308,8 +310,17 @@ pub fn passes(
                         }
                     }
                 };
+                // a free-rolling loop starts each pass from the pass before (its rubber
+                // differs only by the temperature), not from the footprint
+                let op = &inputs.operating;
+                let start =
+                    (n > 1 && op.slip_ratio == 0.0 && op.slip_angle_deg == 0.0).then(|| {
+                        out.join(format!("pass-{}", n - 1))
+                            .join("tire-roll")
+                            .join(ROLLING)
+                    });
                 (
-                    run_pass(inputs, &dir, temperature, opts, &mut result.stages)?,
+                    run_pass(inputs, &dir, temperature, start, opts, &mut result.stages)?,
                     false,
                 )
             }

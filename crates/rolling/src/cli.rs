@@ -55,6 +55,10 @@ pub struct SteadyArgs {
     /// Rubber temperature per cross-section cell: a temperature state (tire-heat).
     #[arg(long)]
     pub temperatures: Option<PathBuf>,
+    /// Start from the free rolling of this rolling state (rolling.ron of the same footprint's
+    /// tire, ending at free rolling) instead of rolling up from the footprint.
+    #[arg(long)]
+    pub start: Option<PathBuf>,
     /// Tangential stick penalty (Pa/m) of the elastic stick before sliding.
     #[arg(long, allow_hyphen_values = true)]
     pub stick_stiffness: Option<f64>,
@@ -142,6 +146,7 @@ impl SteadyArgs {
                 "--free-rolling: free rolling only, but slip ratios or angles were given".into(),
             ));
         }
+        cfg.start = self.start.clone();
         cfg.temperature = match (&self.temperature, &self.temperatures) {
             (Some(t), _) => {
                 RubberTemperature::Uniform(q(t, Dimension::TemperatureC, "--temperature")?)

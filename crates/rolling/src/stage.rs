@@ -50,6 +50,10 @@ pub struct Config {
     pub stick_stiffness_pa_m: f64,
     /// Roll the rubber elastic (its long-term modulus, no dashpots): a check of the mechanics.
     pub elastic: bool,
+    /// A free-rolling state of this footprint's tire (`rolling.ron` whose last point is free
+    /// rolling) to start from instead of rolling up from the footprint: the thermo-mechanical
+    /// loop's later passes, whose rubber differs from the pass before only by its temperature.
+    pub start: Option<PathBuf>,
     pub options: newton_krylov::Options,
     pub quiet: bool,
     /// Draw the plots (a study's cases skip them).
@@ -69,6 +73,7 @@ impl Config {
             temperature: RubberTemperature::Footprint,
             stick_stiffness_pa_m: DEFAULT_STICK_STIFFNESS_PA_M,
             elastic: false,
+            start: None,
             options: newton_krylov::Options::default(),
             quiet: false,
             plots: true,
@@ -311,6 +316,30 @@ fn section_temperatures(
     })
 }
 
+/// The rolling state in `path` to start from: of this tire's mesh (`n_nodes` nodes), ending at
+/// free rolling, from a completed run.
+fn free_rolling_start(path: &Path, n_nodes: usize, tire: &str) -> Result<RollingState, Error> {
+    let st = read_document::<RollingState>(path)?.payload;
+    let bad = |why: String| Err(Error::Input(format!("--start {}: {why}", path.display())));
+    if st.tire != tire {
+        return bad(format!("a state of tire '{}', not '{tire}'", st.tire));
+    }
+    if st.deformed_nodes_m.len() != n_nodes {
+        return bad(format!(
+            "{} deformed nodes, the footprint's mesh has {n_nodes}: a state of another mesh",
+            st.deformed_nodes_m.len()
+        ));
+    }
+    let op = &st.result.operating;
+    if op.slip_ratio != 0.0 || op.slip_angle_deg != 0.0 {
+        return bad(format!(
+            "its last point is kappa = {}, alpha = {} deg, not free rolling",
+            op.slip_ratio, op.slip_angle_deg
+        ));
+    }
+    Ok(st)
+}
+
 fn point_result(
     drive: &Drive,
     slip_ratio: f64,
@@ -353,6 +382,9 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         .parameter("stick_stiffness_pa_m", cfg.stick_stiffness_pa_m)
         .parameter("elastic", cfg.elastic);
     let inp = read_inputs(cfg, &mut prov)?;
+    if let Some(p) = &cfg.start {
+        prov.input(InputFile::hash(p)?);
+    }
     for w in &inp.warnings {
         eprintln!("tire-roll: warning: {w}");
     }
@@ -403,8 +435,16 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     };
     let mut problem = Rolling::new(m, rubber, inp.material.density_kg_m3.value, drive)
         .map_err(|e| Error::Model(e.to_string()))?;
+    let start_state = match &cfg.start {
+        Some(p) => Some(free_rolling_start(p, m.nodes.len(), &inp.footprint.tire)?),
+        None => None,
+    };
+    let (start_nodes, start_loaded) = match &start_state {
+        Some(st) => (&st.deformed_nodes_m, st.result.loaded_radius_m),
+        None => (&fp.deformed_nodes_m, fp.result.loaded_radius_m),
+    };
     let mut u = vec![0.0; m.n_dofs()];
-    for (i, (x, x0)) in fp.deformed_nodes_m.iter().zip(&m.nodes).enumerate() {
+    for (i, (x, x0)) in start_nodes.iter().zip(&m.nodes).enumerate() {
         for c in 0..3 {
             u[3 * i + c] = x[c] - x0[c];
         }
@@ -412,7 +452,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let road = problem
         .road_dof()
         .ok_or_else(|| Error::Model("the tire model has no road".into()))?;
-    u[road] = -fp.result.loaded_radius_m - m.contact.as_ref().map_or(0.0, |c| c.road.z0_m());
+    u[road] = -start_loaded - m.contact.as_ref().map_or(0.0, |c| c.road.z0_m());
     let mut u = problem.initial_state(&u);
     let mut solver = Solver::new(&problem, cfg.options.clone()).map_err(Error::Model)?;
     let quiet = cfg.quiet;
@@ -453,27 +493,42 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             )
         }));
     }
-    // up to speed from the static state, then free rolling
-    let ramp = roll_up(
-        &mut problem,
-        &mut solver,
-        &mut u,
-        cfg.speed_m_s,
-        radius0,
-        fp.rubber_bulk_modulus_pa,
-        RAMP_TOLERANCE,
-        |what, rep| {
+    match &start_state {
+        // from the free rolling of the state: its spin scaled to this speed
+        Some(st) => {
+            let op = &st.result.operating;
+            problem.drive.omega_rad_s = op.omega_rad_s * cfg.speed_m_s / op.speed_m_s;
             say(format!(
-                "rolling up: {what} solved in {} corrections ({} J-products, {} factorisations)",
-                rep.newton, rep.krylov, rep.factorisations
-            ))
-        },
-    );
-    match ramp {
-        Ok(reps) => reports.extend(reps),
-        Err(e) => {
-            let outcome = outcome_of("rolling up to speed", &e);
-            return Err(fail(e, &points, outcome));
+                "starting from the free rolling of {}",
+                cfg.start
+                    .as_ref()
+                    .map_or(String::new(), |p| p.display().to_string())
+            ));
+        }
+        // up to speed from the static state, then free rolling
+        None => {
+            let ramp = roll_up(
+                &mut problem,
+                &mut solver,
+                &mut u,
+                cfg.speed_m_s,
+                radius0,
+                fp.rubber_bulk_modulus_pa,
+                RAMP_TOLERANCE,
+                |what, rep| {
+                    say(format!(
+                        "rolling up: {what} solved in {} corrections ({} J-products, {} factorisations)",
+                        rep.newton, rep.krylov, rep.factorisations
+                    ))
+                },
+            );
+            match ramp {
+                Ok(reps) => reports.extend(reps),
+                Err(e) => {
+                    let outcome = outcome_of("rolling up to speed", &e);
+                    return Err(fail(e, &points, outcome));
+                }
+            }
         }
     }
     let omega0 = problem.drive.omega_rad_s; // V / R_e estimated at speed by the roll-up
