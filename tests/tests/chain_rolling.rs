@@ -93,6 +93,16 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     // passenger tires: 0.005-0.015 (ISO 28580); the coarse mesh only has to land in the range
     assert!(rrc > 0.002 && rrc < 0.03, "C_rr {rrc}");
     assert!(out.join("tire_roll.vtu").exists());
+    // a state that ends braking is no free rolling to start from
+    let mut from_braking = cfg.clone();
+    from_braking.start = Some(out.join("rolling.ron"));
+    let e = roll(&from_braking, &dir.join("tire-roll-start"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("--start") && e.contains("not free rolling"),
+        "{e}"
+    );
 
     dissipate_and_heat(
         &dir,
