@@ -93,6 +93,26 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     // passenger tires: 0.005-0.015 (ISO 28580); the coarse mesh only has to land in the range
     assert!(rrc > 0.002 && rrc < 0.03, "C_rr {rrc}");
     assert!(out.join("tire_roll.vtu").exists());
+    // with a slip point the run also writes its free rolling; a run started from it finds the
+    // same two points without rolling up from the footprint
+    let free_state = read_document::<Rolling>(&out.join("rolling_free.ron"))
+        .unwrap()
+        .payload;
+    assert_eq!(free_state.result.operating.slip_ratio, 0.0);
+    let mut warm = cfg.clone();
+    warm.start = Some(out.join("rolling_free.ron"));
+    roll(&warm, &dir.join("tire-roll-warm")).unwrap();
+    let again = read_document::<Rolling>(&dir.join("tire-roll-warm/rolling.ron"))
+        .unwrap()
+        .payload;
+    for (a, b) in again.points.iter().zip(&st.points) {
+        assert!(
+            (a.wrench.fx_n - b.wrench.fx_n).abs() < 2e-3 * LOAD_N,
+            "Fx {} vs {}",
+            a.wrench.fx_n,
+            b.wrench.fx_n
+        );
+    }
     // a state that ends braking is no free rolling to start from
     let mut from_braking = cfg.clone();
     from_braking.start = Some(out.join("rolling.ron"));

@@ -310,15 +310,20 @@ pub fn passes(
                         }
                     }
                 };
-                // a free-rolling loop starts each pass from the pass before (its rubber
-                // differs only by the temperature), not from the footprint
+                // each pass after the first starts from the free rolling of the pass before
+                // (its rubber differs only by the temperature), not from the footprint
                 let op = &inputs.operating;
-                let start =
-                    (n > 1 && op.slip_ratio == 0.0 && op.slip_angle_deg == 0.0).then(|| {
-                        out.join(format!("pass-{}", n - 1))
-                            .join("tire-roll")
-                            .join(ROLLING)
-                    });
+                let free = if op.slip_ratio == 0.0 && op.slip_angle_deg == 0.0 {
+                    ROLLING
+                } else {
+                    roadgrip_rolling::stage::FREE_ROLLING_STATE
+                };
+                let start = Some(
+                    out.join(format!("pass-{}", n - 1))
+                        .join("tire-roll")
+                        .join(free),
+                )
+                .filter(|p| n > 1 && p.exists());
                 (
                     run_pass(inputs, &dir, temperature, start, opts, &mut result.stages)?,
                     false,

@@ -558,9 +558,29 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         &free_fig,
         &last_rep,
     ));
+    let section = crate::section::section_cells(&inp.mesh)
+        .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
     // the sweeps
     let mut plan: Vec<(f64, f64)> = cfg.slip_ratios.iter().map(|&k| (k, 0.0)).collect();
     plan.extend(cfg.slip_angles_deg.iter().map(|&a| (0.0, a)));
+    if !plan.is_empty() {
+        // the free-rolling state too, for a later run to start from (`--start`): the state
+        // of a sweep ends at its last point
+        let free = crate::output::state(
+            &inp.footprint,
+            &inp.mesh_path.display().to_string(),
+            &inp.material,
+            &section,
+            &problem,
+            &u,
+            &points,
+            omega_free,
+        );
+        write_document(
+            &out.join(FREE_ROLLING_STATE),
+            &Document::new(free, prov.finish(RunOutcome::Completed)),
+        )?;
+    }
     let mut at = (omega_free, 0.0);
     for (kappa, alpha_deg) in plan {
         let next = (omega_free * (1.0 - kappa), alpha_deg.to_radians());
@@ -582,8 +602,6 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         ));
         points.push(point_result(&problem.drive, kappa, t_mean, &f, &last));
     }
-    let section = crate::section::section_cells(&inp.mesh)
-        .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
     let state = crate::output::state(
         &inp.footprint,
         &inp.mesh_path.display().to_string(),
@@ -618,6 +636,9 @@ fn outcome_of(phase: &str, message: &str) -> RunOutcome {
         }
     }
 }
+
+/// The free-rolling state a run with slip points also writes, beside `rolling.ron`.
+pub const FREE_ROLLING_STATE: &str = "rolling_free.ron";
 
 /// The continuation in speed solves its intermediate speeds to this relative residual.
 const RAMP_TOLERANCE: f64 = 1e-3;
