@@ -236,12 +236,11 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
             let t: Document<Temperature> = read_document(path)?;
             prov.input(InputFile::hash(path)?);
             let t = t.payload;
-            let source = Path::new(&t.mesh_file);
             let context = path.display().to_string();
             let cells = section_temperatures(
                 &t.element_temperature_c,
-                source,
-                &t.mesh_name,
+                Path::new(&t.mesh_file),
+                Some(&t.mesh_name),
                 &context,
                 &mesh.payload,
                 &mesh_path,
@@ -252,10 +251,9 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
             mesh: source,
             cells_c,
         } => {
-            let name = read_document::<TireMesh>(source)?.payload.name;
             let context = "the rubber's temperatures".to_string();
             let cells =
-                section_temperatures(cells_c, source, &name, &context, &mesh.payload, &mesh_path)?;
+                section_temperatures(cells_c, source, None, &context, &mesh.payload, &mesh_path)?;
             per_element(&cells, &mesh.payload, &mesh_path)?
         }
     };
@@ -277,30 +275,35 @@ fn per_element(cells: &[f64], mesh: &TireMesh, mesh_path: &Path) -> Result<Vec<f
 }
 
 /// The temperature of each section cell of `mesh` (file `mesh_path`) from `values`, one per
-/// cell of the section of the tire mesh in `source` (of tire `name`; `context` names where the
-/// values come from): the values themselves when they are of this mesh, else their cells
-/// averaged over each of ours by the overlaps of the two sections (a thermal mesh of the same
-/// tire, usually finer).
+/// cell of the section of the tire mesh in `source` (of tire `name`, or the name that mesh
+/// file gives; `context` names where the values come from): the values themselves when they
+/// are of this mesh, else their cells averaged over each of ours by the overlaps of the two
+/// sections (a thermal mesh of the same tire, usually finer). The other mesh is read once.
 fn section_temperatures(
     values: &[f64],
     source: &Path,
-    name: &str,
+    name: Option<&str>,
     context: &str,
     mesh: &TireMesh,
     mesh_path: &Path,
 ) -> Result<Vec<f64>, Error> {
-    if name != mesh.name {
-        return Err(Error::Input(format!(
-            "{context}: a temperature field of tire '{name}', but the footprint's mesh is of '{}'",
-            mesh.name
-        )));
-    }
     let same = std::fs::canonicalize(mesh_path).ok() == std::fs::canonicalize(source).ok();
     let theirs = if same {
         None
     } else {
         Some(read_document::<TireMesh>(source)?.payload)
     };
+    let name = name.map(str::to_string).unwrap_or_else(|| {
+        theirs
+            .as_ref()
+            .map_or(mesh.name.clone(), |m| m.name.clone())
+    });
+    if name != mesh.name {
+        return Err(Error::Input(format!(
+            "{context}: a temperature field of tire '{name}', but the footprint's mesh is of '{}'",
+            mesh.name
+        )));
+    }
     let section = theirs.as_ref().map_or(&mesh.mesh2d, |m| &m.mesh2d);
     if values.len() != section.cells.len() {
         return Err(Error::Input(format!(
@@ -560,22 +563,27 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     ));
     let section = crate::section::section_cells(&inp.mesh)
         .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
+    let mesh_file = inp.mesh_path.display().to_string();
+    // the rolling state of the solution `u` whose points are `points` (the last one solved)
+    let state_of = |problem: &Rolling<'_>, u: &[f64], points: &[PointResult]| {
+        crate::output::state(
+            &inp.footprint,
+            &mesh_file,
+            &inp.material,
+            &section,
+            problem,
+            u,
+            points,
+            omega_free,
+        )
+    };
     // the sweeps
     let mut plan: Vec<(f64, f64)> = cfg.slip_ratios.iter().map(|&k| (k, 0.0)).collect();
     plan.extend(cfg.slip_angles_deg.iter().map(|&a| (0.0, a)));
     if !plan.is_empty() {
         // the free-rolling state too, for a later run to start from (`--start`): the state
         // of a sweep ends at its last point
-        let free = crate::output::state(
-            &inp.footprint,
-            &inp.mesh_path.display().to_string(),
-            &inp.material,
-            &section,
-            &problem,
-            &u,
-            &points,
-            omega_free,
-        );
+        let free = state_of(&problem, &u, &points);
         write_document(
             &out.join(FREE_ROLLING_STATE),
             &Document::new(free, prov.finish(RunOutcome::Completed)),
@@ -602,16 +610,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         ));
         points.push(point_result(&problem.drive, kappa, t_mean, &f, &last));
     }
-    let state = crate::output::state(
-        &inp.footprint,
-        &inp.mesh_path.display().to_string(),
-        &inp.material,
-        &section,
-        &problem,
-        &u,
-        &points,
-        omega_free,
-    );
+    let state = state_of(&problem, &u, &points);
     let doc = Document::new(state, prov.finish(RunOutcome::Completed));
     Ok(crate::output::write_all(
         out,
