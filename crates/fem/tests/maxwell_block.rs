@@ -372,3 +372,64 @@ fn test_viscoelastic_refuses_too_many_terms_and_a_temperature_below_the_wlf_pole
     let e = Viscoelastic::from_material(&bad, 30.0).unwrap_err();
     assert!(e.to_string().contains("terms[1].tau_s"), "{e}");
 }
+
+/// The step energy of the recursion ([`ViscoelasticStep::advance_with_energy`]) over a cycle of
+/// shear at the Gauss point: with 1000 steps a cycle it equals pi G'' gamma0^2 like the cycle
+/// work, and with 20 steps a cycle, where the fastest PIARC branch (1.7 us) relaxes many times
+/// within one step, it still equals the work of the stress over the same steps within 1 %
+/// (0.9 % here: the trapezoid of S:dE over 20 steps is itself that far from the exact work).
+#[test]
+fn test_step_energy_equals_the_cycle_work_at_coarse_and_fine_steps() {
+    let m = piarc_rubber();
+    let v = Viscoelastic::from_material(&m, m.wlf.t_ref_c).unwrap();
+    for (omega, steps) in [
+        (1.0 / 0.005098, 1000usize),
+        (1.0 / 0.005098, 20),
+        (2.0e5, 20),
+    ] {
+        let period = 2.0 * PI / omega;
+        let dt = period / steps as f64;
+        let law = v.step(dt);
+        let len = v.history_len();
+        let (mut prev, mut next) = (vec![0.0; len], vec![0.0; len]);
+        let warm = warm_up_cycles(&m, omega);
+        let (mut work, mut dissipated, mut branches0, mut branches1) = (0.0, 0.0, 0.0, 0.0);
+        let (mut s_old, mut e_old) = ([0.0; 6], [0.0; 6]);
+        for n in 1..=(warm + 1) * steps {
+            let t = n as f64 * dt;
+            let gamma = GAMMA0 * (omega * t).sin();
+            let f = simple_shear(gamma);
+            let c = roadgrip_fem::material::sym::right_gram(&f);
+            let (s0, _) = v.glassy_isochoric(&f, &c);
+            let (s, energy) = law.advance_with_energy(&s0, &prev, &mut next);
+            let e = [0.0, 0.5 * gamma * gamma, 0.0, 0.5 * gamma, 0.0, 0.0];
+            if n == warm * steps {
+                branches0 = energy.branches;
+            }
+            if n > warm * steps {
+                let de: [f64; 6] = std::array::from_fn(|i| e[i] - e_old[i]);
+                let s_mid: [f64; 6] = std::array::from_fn(|i| 0.5 * (s[i] + s_old[i]));
+                work += ddot(&s_mid, &de);
+                dissipated += energy.dissipated;
+                branches1 = energy.branches;
+            }
+            (s_old, e_old) = (s, e);
+            std::mem::swap(&mut prev, &mut next);
+        }
+        let loss = PI * m.complex(omega).1 * GAMMA0 * GAMMA0;
+        println!(
+            "omega {omega:.3e} rad/s, {steps} steps a cycle: dissipated / work {:.5}, \
+             work / (pi G'' gamma0^2) {:.5}, branch energy change {:.2e} of the loss",
+            dissipated / work,
+            work / loss,
+            (branches1 - branches0) / loss
+        );
+        assert!(
+            (dissipated / work - 1.0).abs() < 0.01,
+            "{steps} steps at omega {omega}: dissipated {dissipated:.6e} vs work {work:.6e}"
+        );
+        if steps == 1000 {
+            assert!((dissipated / loss - 1.0).abs() < 0.01);
+        }
+    }
+}

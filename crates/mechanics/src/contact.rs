@@ -58,6 +58,21 @@ impl PenaltyLaw {
             (0.0, 0.0)
         }
     }
+
+    /// Energy stored per unit area at penetration d (m), the integral of [`Self::pressure`]
+    /// from first touch, J/m^2: k (d + delta)^3 / (12 delta) in the band, 2/3 k delta^2 + k
+    /// (d^2 - delta^2) / 2 beyond it.
+    #[inline]
+    pub fn energy(&self, d: f64) -> f64 {
+        let (k, s) = (self.penalty_pa_m, self.smoothing_m);
+        if d >= s {
+            2.0 / 3.0 * k * s * s + 0.5 * k * (d * d - s * s)
+        } else if d > -s {
+            k * (d + s).powi(3) / (12.0 * s)
+        } else {
+            0.0
+        }
+    }
 }
 
 /// Coulomb friction with elastic stick.
@@ -100,6 +115,8 @@ pub struct PointResponse {
     pub sliding: bool,
     /// Energy dissipated by friction over the step per unit area, mu p |Delta s|, J/m^2.
     pub dissipation_j_m2: f64,
+    /// |t*| of the trial traction, Pa (0 without friction).
+    pub trial_pa: f64,
     /// dp/dx (Pa/m) and dp/dw (Pa/m).
     pub dp_dx: [f64; 3],
     pub dp_dw: f64,
@@ -139,6 +156,7 @@ pub fn frictional_point(
         traction_pa: [0.0; 3],
         sliding: false,
         dissipation_j_m2: 0.0,
+        trial_pa: 0.0,
         dp_dx,
         dp_dw,
         dt_dx: [[0.0; 3]; 3],
@@ -161,6 +179,7 @@ pub fn frictional_point(
     let dg = proj(dx_rel_m);
     let trial = [tn[0] + kt * dg[0], tn[1] + kt * dg[1], tn[2] + kt * dg[2]];
     let size = dot(&trial, &trial).sqrt();
+    out.trial_pa = size;
     let limit = f.mu * p;
     if size <= limit {
         out.traction_pa = trial;
@@ -207,6 +226,22 @@ mod tests {
         penalty_pa_m: 5.0e9,
         smoothing_m: 1.0e-5,
     };
+
+    #[test]
+    fn test_penalty_energy_is_the_integral_of_the_pressure() {
+        // Simpson over [-2 delta, d] against the closed form, across the band and beyond it
+        for d in [-1.5e-5, -0.5e-5, 0.0, 0.7e-5, 1.0e-5, 4.0e-5] {
+            let (a, n) = (-2.0e-5, 2000);
+            let h = (d - a) / n as f64;
+            let mut sum = LAW.pressure(a).0 + LAW.pressure(d).0;
+            for i in 1..n {
+                sum += LAW.pressure(a + i as f64 * h).0 * if i % 2 == 1 { 4.0 } else { 2.0 };
+            }
+            let quad = sum * h / 3.0;
+            let e = LAW.energy(d);
+            assert!((e - quad).abs() <= 1e-6 * e.max(1e-3), "{d}: {e} vs {quad}");
+        }
+    }
 
     #[test]
     fn test_smoothed_penalty_is_c1_and_plain_beyond_the_band() {

@@ -6,11 +6,13 @@
 //! Coulomb friction ([`contact`]), assembled in parallel ([`assembly`]) and
 //! solved by Newton-Raphson with line search, generic over the problem ([`newton`]), the static
 //! load path with its cut-back one user of it ([`load_path`]); the tire as
-//! such a model ([`tire`]); the contact patch as a print would show it ([`patch`]).
+//! such a model ([`tire`]); the contact patch as a print would show it ([`patch`]); the
+//! explicit central-difference solver of the transient rolling ([`explicit`]).
 
 pub mod assembly;
 pub mod contact;
 pub mod contact_edge;
+pub mod explicit;
 pub mod load_path;
 pub mod membrane_forces;
 pub mod meshgen;

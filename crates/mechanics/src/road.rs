@@ -29,6 +29,33 @@ pub struct Placement {
     pub tiled: bool,
 }
 
+/// A stretch of plane road with the texture laid in it: the texture lies between `from_m` and
+/// `to_m` of the field's own x (grid coordinate, m), faded in and out linearly over `ramp_m`
+/// at both ends (h_eff = rho(s) h, dh_eff/ds = rho h_s + rho' h), and the road is the plane
+/// z = z0 elsewhere, so a tire rolls onto the texture and off it again.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Window {
+    pub from_m: f64,
+    pub to_m: f64,
+    pub ramp_m: f64,
+}
+
+impl Window {
+    /// The fade rho(s) in [0, 1] and its slope d rho / ds (1/m).
+    #[inline]
+    pub fn fade(&self, s: f64) -> (f64, f64) {
+        if s <= self.from_m || s >= self.to_m {
+            (0.0, 0.0)
+        } else if self.ramp_m > 0.0 && s < self.from_m + self.ramp_m {
+            ((s - self.from_m) / self.ramp_m, 1.0 / self.ramp_m)
+        } else if self.ramp_m > 0.0 && s > self.to_m - self.ramp_m {
+            ((self.to_m - s) / self.ramp_m, -1.0 / self.ramp_m)
+        } else {
+            (1.0, 0.0)
+        }
+    }
+}
+
 /// A textured road: a `surface` height field placed in the axle frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct HeightField {
@@ -36,6 +63,8 @@ pub struct HeightField {
     pub placement: Placement,
     /// Height of the field's zero in the axle frame before the road moves, m.
     pub z0_m: f64,
+    /// Where along its x the texture lies in a plane road (`None`: everywhere).
+    pub window: Option<Window>,
 }
 
 /// The road surface.
@@ -77,12 +106,30 @@ impl HeightField {
             surface,
             placement,
             z0_m,
+            window: None,
         })
     }
 
-    /// Height h (m, relative to z0) and slopes h_x, h_y at grid coordinates (s, t), m.
+    /// Height h (m, relative to z0) and slopes h_x, h_y at grid coordinates (s, t), m, faded
+    /// by the window where there is one.
     #[inline]
     fn height_and_slope(&self, s: f64, t: f64) -> (f64, f64, f64) {
+        match &self.window {
+            None => self.texture(s, t),
+            Some(w) => {
+                let (rho, drho) = w.fade(s);
+                if rho == 0.0 {
+                    return (0.0, 0.0, 0.0);
+                }
+                let (h, hx, hy) = self.texture(s, t);
+                (rho * h, rho * hx + drho * h, rho * hy)
+            }
+        }
+    }
+
+    /// The texture's height and slopes at grid coordinates (s, t), m.
+    #[inline]
+    fn texture(&self, s: f64, t: f64) -> (f64, f64, f64) {
         let f = &self.surface;
         let (s, t) = if self.placement.tiled && !f.periodic {
             let (lx, ly) = f.extent_m();

@@ -1,0 +1,254 @@
+//! The one-point hexahedron of the explicit solver (Flanagan & Belytschko, IJNME 17 (1981)),
+//! total Lagrangian, with stiffness hourglass control; a wedge is the hexahedron with its
+//! third and seventh nodes repeated (nodes [0, 1, 2, 2, 3, 4, 5, 5]).
+//!
+//! Reference data, formed once per element: the mean gradient operator
+//! B_aI = (1/V0) int_V0 dN_a/dX_I dV (so that sum_a B_aI X_aJ = delta_IJ and F = sum_a x_a B_a
+//! is the element's mean deformation gradient), the volume V0, and the four hourglass vectors
+//! gamma^m_a = h^m_a - (sum_b h^m_b X_bI) B_aI, with h^m the products xi eta, eta zeta,
+//! zeta xi, xi eta zeta of the nodes' reference signs. gamma^m is orthogonal to every linear
+//! field, so a rigid motion or a homogeneous strain has no hourglass part, and the hourglass
+//! generalised displacements q^m = sum_a gamma^m_a u_a rotate with the body.
+//!
+//! Forces: with the first Piola-Kirchhoff stress P = F S at the centre,
+//!
+//! f_a = V0 P B_a + k_hg sum_m gamma^m_a q^m,   E_hg = k_hg / 2 sum_m |q^m|^2,
+//!
+//! k_hg = c_hg G V0 sum_a |B_a|^2 / 8 (N/m), G the shear modulus the time step is made for
+//! (the glassy one of a Prony series), c_hg the hourglass coefficient (0.05 by default; the
+//! hourglass energy is reported with every run).
+
+use roadgrip_fem::shape::{Hex8, Reference};
+
+/// Signs of the eight nodes in the reference cube (Abaqus C3D8 order).
+const SIGNS: [[f64; 3]; 8] = [
+    [-1.0, -1.0, -1.0],
+    [1.0, -1.0, -1.0],
+    [1.0, 1.0, -1.0],
+    [-1.0, 1.0, -1.0],
+    [-1.0, -1.0, 1.0],
+    [1.0, -1.0, 1.0],
+    [1.0, 1.0, 1.0],
+    [-1.0, 1.0, 1.0],
+];
+
+/// The hexahedron's node slots of a wedge's six nodes (the repeated ones collapse an edge).
+pub const WEDGE_SLOTS: [usize; 8] = [0, 1, 2, 2, 3, 4, 5, 5];
+
+/// The reference data of one element.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PointGeometry {
+    /// Mean gradient operator B_aI, 1/m.
+    pub b: [[f64; 3]; 8],
+    /// Hourglass vectors gamma^m_a (-).
+    pub gamma: [[f64; 8]; 4],
+    /// Reference volume, m^3.
+    pub volume: f64,
+}
+
+/// A reference element with a non-positive Jacobian somewhere inside.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the element is inverted or degenerate (det J = {0:.3e} at a Gauss point)")]
+pub struct Degenerate(pub f64);
+
+impl PointGeometry {
+    /// The data of the hexahedron with reference nodes `x0` (m), integrated with the 2x2x2
+    /// rule (exact for B and V0 of a trilinear map).
+    pub fn new(x0: &[[f64; 3]; 8]) -> Result<Self, Degenerate> {
+        let mut b = [[0.0; 3]; 8];
+        let mut volume = 0.0;
+        for (xi, w) in Hex8::gauss() {
+            let s = Hex8::eval(xi);
+            let j = roadgrip_fem::shape::jacobian(&s.dn, x0);
+            let (det, inv) = roadgrip_fem::shape::det_inv(&j);
+            let inv = match inv {
+                Some(inv) if det > 0.0 => inv,
+                _ => return Err(Degenerate(det)),
+            };
+            for a in 0..8 {
+                for i in 0..3 {
+                    let d: f64 = (0..3).map(|r| s.dn[a][r] * inv[r][i]).sum();
+                    b[a][i] += d * det * w;
+                }
+            }
+            volume += det * w;
+        }
+        for row in &mut b {
+            for v in row.iter_mut() {
+                *v /= volume;
+            }
+        }
+        let h: [[f64; 8]; 4] = [
+            std::array::from_fn(|a| SIGNS[a][0] * SIGNS[a][1]),
+            std::array::from_fn(|a| SIGNS[a][1] * SIGNS[a][2]),
+            std::array::from_fn(|a| SIGNS[a][2] * SIGNS[a][0]),
+            std::array::from_fn(|a| SIGNS[a][0] * SIGNS[a][1] * SIGNS[a][2]),
+        ];
+        let mut gamma = [[0.0; 8]; 4];
+        for m in 0..4 {
+            let hx: [f64; 3] = std::array::from_fn(|i| (0..8).map(|a| h[m][a] * x0[a][i]).sum());
+            for a in 0..8 {
+                gamma[m][a] = h[m][a] - (0..3).map(|i| hx[i] * b[a][i]).sum::<f64>();
+            }
+        }
+        Ok(PointGeometry { b, gamma, volume })
+    }
+
+    /// sum_a |B_a|^2, 1/m^2.
+    pub fn b_norm2(&self) -> f64 {
+        self.b.iter().flatten().map(|v| v * v).sum()
+    }
+
+    /// The hourglass stiffness k_hg = c_hg G V0 sum_a |B_a|^2 / 8 for shear modulus `g` (Pa),
+    /// N/m.
+    pub fn hourglass_stiffness(&self, c_hg: f64, g: f64) -> f64 {
+        c_hg * g * self.volume * self.b_norm2() / 8.0
+    }
+
+    /// The mean deformation gradient F = sum_a x_a B_a of current nodes `x`.
+    #[inline]
+    pub fn deformation(&self, x: &[[f64; 3]; 8]) -> [[f64; 3]; 3] {
+        let mut f = [[0.0; 3]; 3];
+        for a in 0..8 {
+            for i in 0..3 {
+                for j in 0..3 {
+                    f[i][j] += x[a][i] * self.b[a][j];
+                }
+            }
+        }
+        f
+    }
+
+    /// Nodal forces of the stress `p` (first Piola-Kirchhoff, Pa) and the hourglass stiffness
+    /// `k_hg` (N/m) for nodal displacements `u` (m), into `f` (8 x 3, N); returns the
+    /// hourglass energy, J.
+    #[inline]
+    pub fn forces(
+        &self,
+        p: &[[f64; 3]; 3],
+        k_hg: f64,
+        u: &[[f64; 3]; 8],
+        f: &mut [[f64; 3]; 8],
+    ) -> f64 {
+        let v = self.volume;
+        for a in 0..8 {
+            for i in 0..3 {
+                f[a][i] =
+                    v * (p[i][0] * self.b[a][0] + p[i][1] * self.b[a][1] + p[i][2] * self.b[a][2]);
+            }
+        }
+        let mut energy = 0.0;
+        for g in &self.gamma {
+            let mut q = [0.0; 3];
+            for a in 0..8 {
+                for i in 0..3 {
+                    q[i] += g[a] * u[a][i];
+                }
+            }
+            energy += q[0] * q[0] + q[1] * q[1] + q[2] * q[2];
+            for a in 0..8 {
+                for i in 0..3 {
+                    f[a][i] += k_hg * g[a] * q[i];
+                }
+            }
+        }
+        0.5 * k_hg * energy
+    }
+
+    /// The element's linear stiffness at the reference state for Lame constants `lambda`,
+    /// `mu` (Pa) and hourglass stiffness `k_hg`: K_ai,bj = V0 (lambda B_ai B_bj + mu (B_a.B_b
+    /// delta_ij + B_aj B_bi)) + k_hg delta_ij sum_m gamma^m_a gamma^m_b, written as its row
+    /// sums of absolute values per node slot and component (the Gershgorin radii the stable
+    /// time step is bounded by), N/m.
+    pub fn stiffness_row_sums(&self, lambda: f64, mu: f64, k_hg: f64) -> [[f64; 3]; 8] {
+        let v = self.volume;
+        let mut out = [[0.0; 3]; 8];
+        for a in 0..8 {
+            for i in 0..3 {
+                let mut sum = 0.0;
+                for b in 0..8 {
+                    let bab: f64 = (0..3).map(|l| self.b[a][l] * self.b[b][l]).sum();
+                    let hg: f64 = (0..4).map(|m| self.gamma[m][a] * self.gamma[m][b]).sum();
+                    for j in 0..3 {
+                        let mut k = v
+                            * (lambda * self.b[a][i] * self.b[b][j]
+                                + mu * self.b[a][j] * self.b[b][i]);
+                        if i == j {
+                            k += v * mu * bab + k_hg * hg;
+                        }
+                        sum += k.abs();
+                    }
+                }
+                out[a][i] = sum;
+            }
+        }
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn brick() -> [[f64; 3]; 8] {
+        std::array::from_fn(|a| {
+            [
+                0.5 * (1.0 + SIGNS[a][0]) * 0.02 + 0.001 * SIGNS[a][1] * SIGNS[a][2],
+                0.5 * (1.0 + SIGNS[a][1]) * 0.01,
+                0.5 * (1.0 + SIGNS[a][2]) * 0.005 + 0.0005 * SIGNS[a][0],
+            ]
+        })
+    }
+
+    #[test]
+    fn test_mean_gradient_reproduces_linear_fields_and_volume() {
+        let x0 = brick();
+        let g = PointGeometry::new(&x0).unwrap();
+        // sum_a B_aI X_aJ = delta_IJ
+        for i in 0..3 {
+            for j in 0..3 {
+                let s: f64 = (0..8).map(|a| g.b[a][i] * x0[a][j]).sum();
+                assert!((s - f64::from(i == j)).abs() < 1e-12, "{i}{j}: {s}");
+            }
+        }
+        // a distorted brick of 20 x 10 x 5 mm keeps its volume (the skew is volume-neutral)
+        assert!((g.volume - 1e-6).abs() < 1e-15, "{}", g.volume);
+        // hourglass vectors are orthogonal to every linear field
+        let a = [[0.3, -0.1, 0.2], [0.05, 0.4, -0.3], [0.1, 0.2, 0.15]];
+        for m in 0..4 {
+            for i in 0..3 {
+                let q: f64 = (0..8)
+                    .map(|n| g.gamma[m][n] * (0..3).map(|j| a[i][j] * x0[n][j]).sum::<f64>())
+                    .sum();
+                assert!(q.abs() < 1e-15, "mode {m}: {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn test_uniform_stress_gives_balanced_forces_and_rigid_rotation_no_hourglass() {
+        let x0 = brick();
+        let g = PointGeometry::new(&x0).unwrap();
+        // a rigid rotation of 60 deg about y: F = R, no hourglass energy
+        let (s, c) = 60f64.to_radians().sin_cos();
+        let r = [[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]];
+        let x: [[f64; 3]; 8] = std::array::from_fn(|a| {
+            std::array::from_fn(|i| (0..3).map(|j| r[i][j] * x0[a][j]).sum())
+        });
+        let f = g.deformation(&x);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!((f[i][j] - r[i][j]).abs() < 1e-12);
+            }
+        }
+        let u: [[f64; 3]; 8] = std::array::from_fn(|a| std::array::from_fn(|i| x[a][i] - x0[a][i]));
+        let mut forces = [[0.0; 3]; 8];
+        let p = [[1e5, 2e4, 0.0], [2e4, -3e4, 1e4], [0.0, 1e4, 5e4]];
+        let e = g.forces(&p, 1e6, &u, &mut forces);
+        assert!(e < 1e-20, "hourglass energy of a rigid rotation: {e}");
+        for i in 0..3 {
+            let sum: f64 = forces.iter().map(|f| f[i]).sum();
+            assert!(sum.abs() < 1e-9, "component {i}: {sum}");
+        }
+    }
+}
