@@ -3,7 +3,8 @@
 //! 1 % of the default mesh's), both written as state files, rolled by the steady-rolling stage
 //! through files, and its rolling state, tables and summary read back as the tests outside the
 //! repo read them; then the dissipation stage turns the rolling state into heat sources on the
-//! thermal mesh's section and the thermal stage solves with them.
+//! thermal mesh's section and the thermal stage solves with them; and the transient stage rolls
+//! the braking state over an SMA patch through files, its state read by the dissipation stage.
 
 use roadgrip_chain::thermo_loop::{passes, warm_up, LoopInputs, LoopOptions};
 use roadgrip_chain::TireMesher;
@@ -130,6 +131,99 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
         &fp_dir.join("tire_mesh.ron"),
         braking,
     );
+    transient_over_sma(
+        &dir,
+        &out.join("rolling.ron"),
+        &fp_dir.join("tire_mesh.ron"),
+    );
+}
+
+/// `tire-roll transient` from the braking state `rolling` over 10 mm of an SMA patch (a short
+/// run: the chain through files, not the friction figures, which need the default mesh).
+fn transient_over_sma(dir: &Path, rolling: &Path, mesh: &Path) {
+    use clap::Parser;
+    let surf = dir.join("pave-surface");
+    let args = roadgrip_pavement::cli::Args::parse_from([
+        "pave-surface",
+        "--mix",
+        "SMA",
+        "--seed",
+        "1",
+        "--size",
+        "40x30mm",
+        "--dx",
+        "0.5mm",
+        "--out",
+        surf.to_str().unwrap(),
+    ]);
+    roadgrip_pavement::cli::run(&args).unwrap();
+    let mut cfg = roadgrip_rolling::transient::Config::new(
+        rolling.to_path_buf(),
+        Some(surf.join("surface.ron")),
+        0.02,
+        0.01,
+    );
+    cfg.settle_m = 0.005;
+    cfg.quiet = true;
+    cfg.plots = false;
+    cfg.frames = 2;
+    let out = dir.join("tire-roll-transient");
+    let summary = roadgrip_rolling::transient::run::run(&cfg, &out).unwrap();
+    let doc = read_document::<Rolling>(&out.join("rolling.ron")).unwrap();
+    assert_eq!(doc.provenance.outcome, RunOutcome::Completed);
+    let st = doc.payload;
+    let tr = st.transient.as_ref().expect("a transient record");
+    // the load held by the servo, the energy account closed, braking friction below mu
+    assert!(
+        (st.result.wrench.fz_n / LOAD_N - 1.0).abs() < 0.1,
+        "Fz {}",
+        st.result.wrench.fz_n
+    );
+    assert!(
+        tr.worst_energy_error < 0.01,
+        "energy error {}",
+        tr.worst_energy_error
+    );
+    assert!(
+        tr.mu_x[0] < 0.0 && tr.mu_x[0] > -1.2 * MU,
+        "mu_x {}",
+        tr.mu_x[0]
+    );
+    assert!((tr.mu_hysteretic + tr.mu_interface - tr.mu_x[0]).abs() < 1e-9);
+    let head = std::fs::read_to_string(out.join("history.csv")).unwrap();
+    assert!(head.starts_with(
+        "t_s,x_m,fx_n,fy_n,fz_n,mx_nm,my_nm,mz_nm,mu_x,mu_y,mu_hysteretic,mu_interface"
+    ));
+    for row in [
+        "mu_x",
+        "mu_y",
+        "mu_hysteretic",
+        "mu_interface",
+        "energy_error",
+        "hourglass_fraction",
+        "time_step",
+        "steps",
+        "element_updates_per_s",
+        "wall_time",
+    ] {
+        assert!(summary.get(row).is_some(), "summary row {row}");
+    }
+    assert!(out.join("tire_roll.pvd").exists() && out.join("frames/tire_001.vtu").exists());
+    // the dissipation stage reads the transient state as a steady one
+    let diss = dissipate(
+        &DissipationConfig::new(out.join("rolling.ron"), mesh.to_path_buf()),
+        &dir.join("dissipate-transient"),
+    )
+    .unwrap();
+    let heat: f64 = diss.get("heat_viscous").unwrap().parse().unwrap();
+    assert!(heat > 0.0 && heat.is_finite(), "heat_viscous {heat}");
+    // a transient state is no start for another transient run
+    let mut again = cfg.clone();
+    again.from = out.join("rolling.ron");
+    let e = roadgrip_rolling::transient::run::run(&again, &dir.join("tire-roll-transient-2"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("a transient state"), "{e}");
 }
 
 /// The static footprint of the coarse PIARC tire with the rubber `material`, in

@@ -214,17 +214,12 @@ fn main() -> ExitCode {
                     message: e.to_string(),
                 })
         }
-        Command::TireRoll(args) => {
-            let roadgrip_rolling::cli::Command::Steady(steady) = &args.command;
-            steady
-                .config()
-                .and_then(|cfg| roadgrip_rolling::stage::run(&cfg, &steady.out))
-                .map(|s| print!("{}", s.to_screen()))
-                .map_err(|e| ChainError::Stage {
-                    stage: "tire-roll".into(),
-                    message: e.to_string(),
-                })
-        }
+        Command::TireRoll(args) => roadgrip_rolling::cli::run(&args)
+            .map(|(s, _, _)| print!("{}", s.to_screen()))
+            .map_err(|e| ChainError::Stage {
+                stage: "tire-roll".into(),
+                message: e.to_string(),
+            }),
         Command::Dissipate(args) => roadgrip_dissipation::run(&args.config(), &args.out)
             .map(|s| print!("{}", s.to_screen()))
             .map_err(|e| ChainError::Stage {

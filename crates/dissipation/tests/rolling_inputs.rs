@@ -59,6 +59,9 @@ fn rolling(tire: &str) -> Rolling {
         tire: tire.into(),
         mesh_file: "tire_mesh.ron".into(),
         material: "m".into(),
+        footprint_file: String::new(),
+        material_file: String::new(),
+        cell_temperature_c: vec![],
         result: point.clone(),
         points: vec![point],
         free_rolling_omega_rad_s: Some(60.0),
@@ -68,6 +71,7 @@ fn rolling(tire: &str) -> Rolling {
         contact: vec![],
         deformed_nodes_m: vec![],
         definitions: String::new(),
+        transient: None,
     }
 }
 

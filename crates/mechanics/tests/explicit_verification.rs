@@ -234,7 +234,7 @@ fn test_free_elastic_block_hits_the_road_bounces_and_conserves_energy() {
     while ex.t < 2e-3 {
         ex.step().unwrap();
         let e = &ex.energy;
-        let total = e.kinetic + e.internal + e.hourglass + e.contact;
+        let total = e.kinetic + e.internal + e.hourglass + e.contact + e.friction;
         worst = worst.max((total / k0 - 1.0).abs());
         touched |= ex.contact.as_ref().unwrap().last.touching > 0;
     }

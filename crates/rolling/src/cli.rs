@@ -4,11 +4,13 @@
 
 use crate::stage::{Config, Error, RubberTemperature, DEFAULT_STICK_STIFFNESS_PA_M};
 use clap::{Parser, Subcommand};
+use roadgrip_state::summary::Summary;
 use roadgrip_state::units::{parse_list, parse_quantity, Dimension};
 use std::path::PathBuf;
 
 /// Rolling of the tire (thesis 4.2.1): `steady` solves steady-state rolling (free rolling,
-/// braking, traction, cornering) on a smooth road from a static footprint.
+/// braking, traction, cornering) on a smooth road from a static footprint; `transient` rolls
+/// the tire from a steady state over a pavement texture in time (explicit dynamics).
 #[derive(Parser, Debug, Clone)]
 #[command(name = "tire-roll", version)]
 pub struct Args {
@@ -21,6 +23,111 @@ pub enum Command {
     /// Steady-state rolling at one speed: free rolling, then the slip ratios, then the slip
     /// angles (each continued from the last).
     Steady(SteadyArgs),
+    /// Transient rolling over a pavement texture from a steady state: friction (hysteretic and
+    /// interface), dissipation, the energy balance.
+    Transient(TransientArgs),
+}
+
+#[derive(clap::Args, Debug, Clone)]
+pub struct TransientArgs {
+    /// The steady-rolling state to start from (rolling.ron of tire-roll steady).
+    #[arg(long)]
+    pub from: PathBuf,
+    /// The pavement texture (surface.ron of pave-surface).
+    #[arg(long, required_unless_present = "smooth")]
+    pub surface: Option<PathBuf>,
+    /// Roll on the smooth road instead (the cross-check against tire-roll steady).
+    #[arg(long, conflicts_with = "surface")]
+    pub smooth: bool,
+    /// Slip ratio kappa = (V - omega R_e)/V in [0, 1] (0.2 or 20%; 1 a locked wheel).
+    #[arg(long, allow_hyphen_values = true)]
+    pub slip_ratio: String,
+    /// Slip angle (5deg; a bare number is radians).
+    #[arg(long, allow_hyphen_values = true)]
+    pub slip_angle: Option<String>,
+    /// Interface (Coulomb) friction coefficient; default the steady state's.
+    #[arg(long, allow_hyphen_values = true)]
+    pub mu: Option<f64>,
+    /// Length of the textured stretch of road (200mm).
+    #[arg(long, allow_hyphen_values = true, default_value = "200mm")]
+    pub length: String,
+    /// Smooth road rolled before the texture, where the explicit tire settles (50mm).
+    #[arg(long, allow_hyphen_values = true, default_value = "50mm")]
+    pub settle: String,
+    /// Tangential stick penalty (Pa/m) of the elastic stick before sliding.
+    #[arg(long, allow_hyphen_values = true)]
+    pub stick_stiffness: Option<f64>,
+    /// Hourglass coefficient of the one-point elements (0.05).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.05)]
+    pub hourglass: f64,
+    /// Time step as a fraction of the stable bound (0.9).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.9)]
+    pub safety: f64,
+    /// Time constant of the servo that holds the wheel load by the road's height (2ms).
+    #[arg(long, allow_hyphen_values = true, default_value = "2ms")]
+    pub servo_time: String,
+    /// Stop the run as unstable when the relative energy error exceeds this (0.05).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.05)]
+    pub max_energy_error: f64,
+    /// VTU frames of the tire over the texture (6).
+    #[arg(long, default_value_t = 6)]
+    pub frames: usize,
+    /// No progress lines on stderr.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Skip the plots (the state, tables and VTU are still written).
+    #[arg(long)]
+    pub no_plots: bool,
+    /// Output directory.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+impl TransientArgs {
+    /// The stage's configuration.
+    pub fn config(&self) -> Result<crate::transient::Config, Error> {
+        let q = |t: &str, d, flag: &str| {
+            parse_quantity(t, d).map_err(|e| Error::Input(format!("{flag}: {e}")))
+        };
+        let mut cfg = crate::transient::Config::new(
+            self.from.clone(),
+            self.surface.clone(),
+            q(&self.slip_ratio, Dimension::Ratio, "--slip-ratio")?,
+            q(&self.length, Dimension::Length, "--length")?,
+        );
+        if let Some(a) = &self.slip_angle {
+            cfg.slip_angle_deg = q(a, Dimension::Angle, "--slip-angle")?.to_degrees();
+        }
+        cfg.mu = self.mu;
+        cfg.settle_m = q(&self.settle, Dimension::Length, "--settle")?;
+        cfg.stick_stiffness_pa_m = self.stick_stiffness.unwrap_or(DEFAULT_STICK_STIFFNESS_PA_M);
+        cfg.hourglass = self.hourglass;
+        cfg.safety = self.safety;
+        cfg.servo_time_s = q(&self.servo_time, Dimension::Time, "--servo-time")?;
+        cfg.max_energy_error = self.max_energy_error;
+        cfg.frames = self.frames;
+        cfg.quiet = self.quiet;
+        cfg.plots = !self.no_plots;
+        Ok(cfg)
+    }
+}
+
+/// Run the subcommand `args` names: its summary, its output directory and its name.
+pub fn run(args: &Args) -> Result<(Summary, PathBuf, &'static str), Error> {
+    match &args.command {
+        Command::Steady(a) => {
+            let cfg = a.config()?;
+            Ok((crate::stage::run(&cfg, &a.out)?, a.out.clone(), "steady"))
+        }
+        Command::Transient(a) => {
+            let cfg = a.config()?;
+            Ok((
+                crate::transient::run::run(&cfg, &a.out)?,
+                a.out.clone(),
+                "transient",
+            ))
+        }
+    }
 }
 
 use crate::preconditioner::Kind;

@@ -30,4 +30,5 @@ pub mod section;
 pub mod stage;
 pub mod steady;
 pub mod streamline;
+pub mod transient;
 pub mod transport;

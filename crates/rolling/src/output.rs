@@ -67,11 +67,21 @@ fn element_strain(problem: &Rolling<'_>, u: &[f64], s: usize) -> f64 {
     (2.0 / 3.0 * dd).sqrt()
 }
 
+/// The files a rolling state names and the rubber's temperatures.
+pub struct RunFiles<'a> {
+    /// The tire mesh, the footprint and the material document (absolute paths).
+    pub mesh: &'a str,
+    pub footprint: &'a str,
+    pub material: &'a str,
+    /// Per cross-section cell, degC.
+    pub cell_temperature_c: &'a [f64],
+}
+
 /// The rolling state of the solution `u` of `problem` (the last point of `points`).
 #[allow(clippy::too_many_arguments)]
 pub fn state(
     footprint: &Footprint,
-    mesh_file: &str,
+    files: &RunFiles<'_>,
     material: &Material,
     section: &[u32],
     problem: &Rolling<'_>,
@@ -136,8 +146,11 @@ pub fn state(
         .collect();
     RollingState {
         tire: footprint.tire.clone(),
-        mesh_file: mesh_file.into(),
+        mesh_file: files.mesh.into(),
         material: material.name.clone(),
+        footprint_file: files.footprint.into(),
+        material_file: files.material.into(),
+        cell_temperature_c: files.cell_temperature_c.to_vec(),
         result,
         points: points.to_vec(),
         free_rolling_omega_rad_s: Some(omega_free),
@@ -153,6 +166,7 @@ pub fn state(
             (dashpot + friction power) / V; energy per revolution = dashpot dissipation rate x \
             2 pi / omega (thesis eq. 4.36-4.40)"
             .into(),
+        transient: None,
     }
 }
 
@@ -255,74 +269,84 @@ fn plots(out: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), 
         .write(&out.join("mz_vs_slip_angle"))
         .map_err(plot_err)?;
     }
-    // contact prints on a 2 mm raster: nearest contact node
     if !state.contact.is_empty() {
-        let cell = 2.0e-3;
-        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for c in &state.contact {
-            x0 = x0.min(c.position_m[0]);
-            x1 = x1.max(c.position_m[0]);
-            y0 = y0.min(c.position_m[1]);
-            y1 = y1.max(c.position_m[1]);
-        }
-        let (x0, y0) = (x0 - 5.0 * cell, y0 - 5.0 * cell);
-        let nx = ((x1 + 5.0 * cell - x0) / cell).ceil() as usize;
-        let ny = ((y1 + 5.0 * cell - y0) / cell).ceil() as usize;
-        let mut pressure = vec![f64::NAN; nx * ny];
-        let mut shear = vec![f64::NAN; nx * ny];
-        let mut dist = vec![f64::MAX; nx * ny];
-        let reach = 3.0 * cell;
-        for c in &state.contact {
-            let (cx, cy) = (c.position_m[0], c.position_m[1]);
-            let (i0, j0) = (
-                ((cx - reach - x0) / cell).floor().max(0.0) as usize,
-                ((cy - reach - y0) / cell).floor().max(0.0) as usize,
-            );
-            for j in j0..ny.min(j0 + 7) {
-                for i in i0..nx.min(i0 + 7) {
-                    let (px, py) = (x0 + (i as f64 + 0.5) * cell, y0 + (j as f64 + 0.5) * cell);
-                    let d = (px - cx).hypot(py - cy);
-                    if d < reach && d < dist[j * nx + i] {
-                        dist[j * nx + i] = d;
-                        pressure[j * nx + i] = c.pressure_pa * 1e-3;
-                        shear[j * nx + i] = c.shear_pa[0].hypot(c.shear_pa[1]) * 1e-3;
-                    }
+        contact_prints(out, &state.contact, "rolling")?;
+    }
+    let _ = problem;
+    Ok(())
+}
+
+/// The contact pressure and shear prints of `contact` (`contact_pressure`, `contact_shear`, PNG
+/// and SVG) on a 2 mm raster, each cell the nearest contact node's within 6 mm; `what` names
+/// the run in the titles.
+pub fn contact_prints(out: &Path, contact: &[ContactNode], what: &str) -> Result<(), StateError> {
+    let plot_err = |e: roadgrip_plot::PlotError| {
+        StateError::invalid(out.display().to_string(), "plots", e.to_string())
+    };
+    let cell = 2.0e-3;
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+    for c in contact {
+        x0 = x0.min(c.position_m[0]);
+        x1 = x1.max(c.position_m[0]);
+        y0 = y0.min(c.position_m[1]);
+        y1 = y1.max(c.position_m[1]);
+    }
+    let (x0, y0) = (x0 - 5.0 * cell, y0 - 5.0 * cell);
+    let nx = ((x1 + 5.0 * cell - x0) / cell).ceil() as usize;
+    let ny = ((y1 + 5.0 * cell - y0) / cell).ceil() as usize;
+    let mut pressure = vec![f64::NAN; nx * ny];
+    let mut shear = vec![f64::NAN; nx * ny];
+    let mut dist = vec![f64::MAX; nx * ny];
+    let reach = 3.0 * cell;
+    for c in contact {
+        let (cx, cy) = (c.position_m[0], c.position_m[1]);
+        let (i0, j0) = (
+            ((cx - reach - x0) / cell).floor().max(0.0) as usize,
+            ((cy - reach - y0) / cell).floor().max(0.0) as usize,
+        );
+        for j in j0..ny.min(j0 + 7) {
+            for i in i0..nx.min(i0 + 7) {
+                let (px, py) = (x0 + (i as f64 + 0.5) * cell, y0 + (j as f64 + 0.5) * cell);
+                let d = (px - cx).hypot(py - cy);
+                if d < reach && d < dist[j * nx + i] {
+                    dist[j * nx + i] = d;
+                    pressure[j * nx + i] = c.pressure_pa * 1e-3;
+                    shear[j * nx + i] = c.shear_pa[0].hypot(c.shear_pa[1]) * 1e-3;
                 }
             }
         }
-        let extent = (
-            (x0 * 1e3, (x0 + nx as f64 * cell) * 1e3),
-            (y0 * 1e3, (y0 + ny as f64 * cell) * 1e3),
-        );
-        for (stem, title, values, label) in [
-            (
-                "contact_pressure",
-                "Contact pressure (rolling)",
-                &pressure,
-                "pressure (kPa)",
-            ),
-            (
-                "contact_shear",
-                "Contact shear (rolling)",
-                &shear,
-                "|shear| (kPa)",
-            ),
-        ] {
-            FieldImage {
-                title: title.into(),
-                values,
-                nx,
-                ny,
-                extent,
-                x_label: "x (mm, forward)".into(),
-                y_label: "y (mm, axle)".into(),
-                value_label: label.into(),
-            }
-            .write(&out.join(stem))
-            .map_err(plot_err)?;
-        }
     }
-    let _ = problem;
+    let extent = (
+        (x0 * 1e3, (x0 + nx as f64 * cell) * 1e3),
+        (y0 * 1e3, (y0 + ny as f64 * cell) * 1e3),
+    );
+    for (stem, title, values, label) in [
+        (
+            "contact_pressure",
+            format!("Contact pressure ({what})"),
+            &pressure,
+            "pressure (kPa)",
+        ),
+        (
+            "contact_shear",
+            format!("Contact shear ({what})"),
+            &shear,
+            "|shear| (kPa)",
+        ),
+    ] {
+        FieldImage {
+            title,
+            values,
+            nx,
+            ny,
+            extent,
+            x_label: "x (mm, forward)".into(),
+            y_label: "y (mm, axle)".into(),
+            value_label: label.into(),
+        }
+        .write(&out.join(stem))
+        .map_err(plot_err)?;
+    }
     Ok(())
 }
 
@@ -332,15 +356,7 @@ fn vtu(path: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), S
         points: state.deformed_nodes_m.clone(),
         ..Default::default()
     };
-    for s in &m.solids {
-        match s {
-            Solid::Hex(h) => g.push_cell(CellType::Hexahedron, &h.map(|n| n as usize)),
-            Solid::Wedge(w) => g.push_cell(
-                CellType::Wedge,
-                &[w[0], w[2], w[1], w[3], w[5], w[4]].map(|n| n as usize),
-            ),
-        }
-    }
+    push_solids(&mut g, &m.solids);
     let mut disp = Vec::with_capacity(3 * m.nodes.len());
     for (x, x0) in state.deformed_nodes_m.iter().zip(&m.nodes) {
         disp.extend((0..3).map(|i| x[i] - x0[i]));
@@ -371,6 +387,19 @@ fn vtu(path: &Path, problem: &Rolling<'_>, state: &RollingState) -> Result<(), S
     g.cell_data
         .push(DataArray::scalar("dissipation_w", vol_rate));
     g.write(path)
+}
+
+/// The rubber elements as VTK cells (the wedge's nodes in VTK's order).
+pub fn push_solids(g: &mut UnstructuredGrid, solids: &[Solid]) {
+    for s in solids {
+        match s {
+            Solid::Hex(h) => g.push_cell(CellType::Hexahedron, &h.map(|n| n as usize)),
+            Solid::Wedge(w) => g.push_cell(
+                CellType::Wedge,
+                &[w[0], w[2], w[1], w[3], w[5], w[4]].map(|n| n as usize),
+            ),
+        }
+    }
 }
 
 /// Write the state, the tables, the summary, the plots (when `draw`) and the VTU; returns the

@@ -166,8 +166,12 @@ struct Inputs {
     mesh: TireMesh,
     mesh_path: PathBuf,
     material: Material,
-    /// Temperature per 3D element, degC.
+    /// Temperature per 3D element and per cross-section cell, degC.
     element_temperature_c: Vec<f64>,
+    cell_temperature_c: Vec<f64>,
+    /// The footprint and material files, absolute.
+    footprint_path: PathBuf,
+    material_path: PathBuf,
     warnings: Vec<String>,
 }
 
@@ -228,41 +232,43 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
             g_mat * 1e-6
         ));
     }
-    let n_el = m3.cells.len();
-    let element_temperature_c = match &cfg.temperature {
-        RubberTemperature::Footprint => vec![t_fp; n_el],
-        RubberTemperature::Uniform(t) => vec![*t; n_el],
+    let n_cells = mesh.payload.mesh2d.cells.len();
+    let cell_temperature_c = match &cfg.temperature {
+        RubberTemperature::Footprint => vec![t_fp; n_cells],
+        RubberTemperature::Uniform(t) => vec![*t; n_cells],
         RubberTemperature::Field(path) => {
             let t: Document<Temperature> = read_document(path)?;
             prov.input(InputFile::hash(path)?);
             let t = t.payload;
             let context = path.display().to_string();
-            let cells = section_temperatures(
+            section_temperatures(
                 &t.element_temperature_c,
                 Path::new(&t.mesh_file),
                 Some(&t.mesh_name),
                 &context,
                 &mesh.payload,
                 &mesh_path,
-            )?;
-            per_element(&cells, &mesh.payload, &mesh_path)?
+            )?
         }
         RubberTemperature::Cells {
             mesh: source,
             cells_c,
         } => {
             let context = "the rubber's temperatures".to_string();
-            let cells =
-                section_temperatures(cells_c, source, None, &context, &mesh.payload, &mesh_path)?;
-            per_element(&cells, &mesh.payload, &mesh_path)?
+            section_temperatures(cells_c, source, None, &context, &mesh.payload, &mesh_path)?
         }
     };
+    let element_temperature_c = per_element(&cell_temperature_c, &mesh.payload, &mesh_path)?;
+    let absolute = |p: &Path| std::fs::canonicalize(p).unwrap_or(p.to_path_buf());
     Ok(Inputs {
         footprint: fp.payload,
         mesh: mesh.payload,
         mesh_path,
         material: mat.payload,
         element_temperature_c,
+        cell_temperature_c,
+        footprint_path: absolute(&cfg.footprint),
+        material_path: absolute(&cfg.material),
         warnings,
     })
 }
@@ -563,12 +569,22 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     ));
     let section = crate::section::section_cells(&inp.mesh)
         .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
-    let mesh_file = inp.mesh_path.display().to_string();
+    let (mesh_file, footprint_file, material_file) = (
+        inp.mesh_path.display().to_string(),
+        inp.footprint_path.display().to_string(),
+        inp.material_path.display().to_string(),
+    );
+    let files = crate::output::RunFiles {
+        mesh: &mesh_file,
+        footprint: &footprint_file,
+        material: &material_file,
+        cell_temperature_c: &inp.cell_temperature_c,
+    };
     // the rolling state of the solution `u` whose points are `points` (the last one solved)
     let state_of = |problem: &Rolling<'_>, u: &[f64], points: &[PointResult]| {
         crate::output::state(
             &inp.footprint,
-            &mesh_file,
+            &files,
             &inp.material,
             &section,
             problem,
@@ -654,6 +670,9 @@ fn write_failed(
         tire: inp.footprint.tire.clone(),
         mesh_file: inp.mesh_path.display().to_string(),
         material: inp.material.name.clone(),
+        footprint_file: inp.footprint_path.display().to_string(),
+        material_file: inp.material_path.display().to_string(),
+        cell_temperature_c: inp.cell_temperature_c.clone(),
         result: points.last().cloned().unwrap_or_else(|| PointResult {
             operating: OperatingPoint {
                 speed_m_s: 0.0,
@@ -681,6 +700,7 @@ fn write_failed(
         contact: vec![],
         deformed_nodes_m: vec![],
         definitions: format!("the run did not finish: {what}"),
+        transient: None,
     };
     write_document(path, &Document::new(state, prov.finish(outcome)))
 }

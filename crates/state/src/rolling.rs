@@ -105,6 +105,41 @@ pub struct RingLoss {
     pub strain_cycle: Vec<f64>,
 }
 
+/// What a transient run over a texture adds to the rolling document (`tire-roll transient`):
+/// the same kind as the steady state, so the dissipation stage reads either (per-element energy
+/// per revolution, contact nodes with their friction power) without knowing which solver made
+/// it. Averages are over the part of the run with the contact patch's centre on the texture.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Transient {
+    /// The `surface` document the texture came from, and its name.
+    pub surface_file: String,
+    pub surface: String,
+    /// Length of the textured stretch, m.
+    pub length_m: f64,
+    /// Time of the averaging window, s (start, end).
+    pub window_s: [f64; 2],
+    /// mu_x = Fx / Fz, mu_y = Fy / Fz over the window: mean and standard deviation.
+    pub mu_x: [f64; 2],
+    pub mu_y: [f64; 2],
+    /// The mean of mu_x's part from the contact pressure on the inclined texture (hysteresis)
+    /// and from the tangential tractions (interface friction).
+    pub mu_hysteretic: f64,
+    pub mu_interface: f64,
+    /// The relative energy error at the end and its largest magnitude over the run.
+    pub energy_error: f64,
+    pub worst_energy_error: f64,
+    /// Hourglass energy over the rubber's internal energy change, largest over the run.
+    pub hourglass_fraction: f64,
+    /// Time step (s), steps taken, rubber elements.
+    pub time_step_s: f64,
+    pub steps: usize,
+    pub elements: usize,
+    /// The time the per-revolution energies are per, s: one revolution at the run's spin, or
+    /// at the free-rolling spin V / R_e for a locked wheel (slip ratio 1).
+    pub revolution_time_s: f64,
+}
+
 /// The steady-rolling document (the last point of a sweep; `points` holds all).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -115,6 +150,12 @@ pub struct Rolling {
     pub mesh_file: String,
     /// Name of the rubber's `material` document.
     pub material: String,
+    /// The footprint the rolling started from and the rubber's material document (absolute
+    /// paths): what a transient run from this state rebuilds the model from.
+    pub footprint_file: String,
+    pub material_file: String,
+    /// Temperature of each cross-section cell of the mesh, degC (its WLF shift of the rubber).
+    pub cell_temperature_c: Vec<f64>,
     pub result: PointResult,
     pub points: Vec<PointResult>,
     /// Free-rolling angular velocity at the speed of the sweep, rad/s (if it was found).
@@ -134,12 +175,15 @@ pub struct Rolling {
     pub deformed_nodes_m: Vec<[f64; 3]>,
     /// Definitions of the reported quantities, stated with the numbers.
     pub definitions: String,
+    /// The transient run's record, for a state made by `tire-roll transient`.
+    pub transient: Option<Transient>,
 }
 
 impl StateKind for Rolling {
     const SCHEMA: &'static str = "roadgrip.rolling";
-    /// 2: contact nodes carry their frictional power.
-    const VERSION: u32 = 2;
+    /// 2: contact nodes carry their frictional power; 3: the footprint and material files, the
+    /// cell temperatures and the transient record.
+    const VERSION: u32 = 3;
     fn check(&self, context: &str) -> Result<(), StateError> {
         self.validate(context)
     }
@@ -151,20 +195,35 @@ impl Rolling {
         self.result.rolling_resistance_n / self.result.wrench.fz_n
     }
 
-    /// Time of one revolution of the material through the mesh, s.
+    /// Time of one revolution of the material through the mesh, s (for a transient run, the
+    /// time its per-revolution energies are per).
     pub fn revolution_time_s(&self) -> f64 {
-        std::f64::consts::TAU / self.result.operating.omega_rad_s
+        match &self.transient {
+            Some(t) => t.revolution_time_s,
+            None => std::f64::consts::TAU / self.result.operating.omega_rad_s,
+        }
     }
 
     /// Check sizes and physical sense; `context` names the file.
     pub fn validate(&self, context: &str) -> Result<(), StateError> {
         let op = &self.result.operating;
-        if !(op.speed_m_s > 0.0 && op.omega_rad_s > 0.0) {
+        // a transient run may lock the wheel (slip ratio 1, no spin)
+        let spin_ok = op.omega_rad_s > 0.0 || (self.transient.is_some() && op.omega_rad_s == 0.0);
+        if !(op.speed_m_s > 0.0 && spin_ok) {
             return Err(StateError::invalid(
                 context,
                 "result.operating",
                 "speed_m_s and omega_rad_s must be > 0 (a tire rolling forward)",
             ));
+        }
+        if let Some(t) = &self.transient {
+            if !(t.revolution_time_s > 0.0 && t.revolution_time_s.is_finite()) {
+                return Err(StateError::invalid(
+                    context,
+                    "transient.revolution_time_s",
+                    "must be a time > 0 s",
+                ));
+            }
         }
         if !(-1.0..=1.0).contains(&op.slip_ratio) || op.mu.is_nan() || op.mu < 0.0 {
             return Err(StateError::invalid(

@@ -31,7 +31,7 @@ pub mod sym;
 
 pub use history::{rotate_history, History};
 pub use neo_hooke::NeoHooke;
-pub use prony::{MaterialError, StepEnergy, Viscoelastic, ViscoelasticStep, MAX_TERMS};
+pub use prony::{MaterialError, Viscoelastic, ViscoelasticStep, MAX_TERMS};
 
 use crate::solid::tensor::M3;
 

@@ -92,8 +92,6 @@ pub struct ViscoelasticStep<'a> {
     g_alg: f64,
     /// The shift factor a_T of the step.
     a_t: f64,
-    /// The step, s.
-    dt_s: f64,
 }
 
 impl Viscoelastic {
@@ -183,7 +181,6 @@ impl Viscoelastic {
             gain,
             g_alg,
             a_t,
-            dt_s,
         }
     }
 
@@ -260,81 +257,19 @@ impl ViscoelasticStep<'_> {
     }
 }
 
-/// What a step of the dashpots does to one Gauss point, per unit reference volume.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StepEnergy {
-    /// Energy dissipated by the dashpots over the step, J/m^3.
-    pub dissipated: f64,
-    /// Energy held by the branch springs at the end of the step, sum_k |h_k|^2 / (4 g_k),
-    /// J/m^3.
-    pub branches: f64,
+impl ViscoelasticStep<'_> {
+    /// The recursion's coefficients of the step, per term: the decay e_k and the gain
+    /// gamma_k c_k (what a fused update, such as the explicit solver's, runs on).
+    pub fn coefficients(&self) -> (&[f64], &[f64]) {
+        let n = self.mat.n;
+        (&self.decay[..n], &self.gain[..n])
+    }
 }
 
-impl ViscoelasticStep<'_> {
-    /// [`Self::advance`] and the step's energies, exact for S_0 linear in time over the step
-    /// (the recursion's own assumption). With r = (S_0 - S_0,prev) / dt, branch k follows
-    /// dh/dt = gamma_k r - h / tau_k, so h(t) = e^(-t/tau_k) h_prev + gamma_k r psi(t) with
-    /// psi(t) = tau_k (1 - e^(-t/tau_k)), and its dashpot dissipates int |h|^2 / (2 g_k tau_k)
-    /// dt (the rate of [`Viscoelastic::dissipation_rate`]), with
-    ///
-    /// int_0^dt |h|^2 dt = |h_prev|^2 tau/2 (1 - e^2) + 2 gamma_k h_prev:r tau^2 (1 - e)^2 / 2
-    ///                   + gamma_k^2 |r|^2 tau^3 (x - u - u^2/2),   x = dt/tau, u = 1 - e,
-    ///
-    /// (e = e_k; the last bracket by its series x^3/3 - x^4/4 + 7 x^5/60 where it cancels).
-    /// It stays exact when dt is many relaxation times (a glassy term of a microsecond in an
-    /// explicit step of one) and when it is a tiny fraction of one (a term of days). The branch
-    /// spring g_k holds |h_k|^2 / (4 g_k) (the shear energy g eps:eps of its elastic strain in
-    /// the small-strain limit).
-    pub fn advance_with_energy(
-        &self,
-        s0: &Sym,
-        prev: &[f64],
-        next: &mut [f64],
-    ) -> (Sym, StepEnergy) {
-        let m = self.mat;
-        let s = self.advance(s0, prev, next);
-        let dt = self.dt_s;
-        let mut out = StepEnergy {
-            dissipated: 0.0,
-            branches: 0.0,
-        };
-        let r: Sym = std::array::from_fn(|i| {
-            if dt > 0.0 {
-                (s0[i] - prev[i]) / dt
-            } else {
-                0.0
-            }
-        });
-        let rr = ddot(&r, &r);
-        for k in 0..m.n {
-            let g = m.gamma[k] * m.g0;
-            if g <= 0.0 {
-                continue;
-            }
-            let hp: &Sym = prev[6 * (k + 1)..6 * (k + 2)]
-                .try_into()
-                .expect("a block of 6");
-            let hn: &Sym = next[6 * (k + 1)..6 * (k + 2)]
-                .try_into()
-                .expect("a block of 6");
-            out.branches += ddot(hn, hn) / (4.0 * g);
-            if dt > 0.0 {
-                let tau = self.a_t * m.tau_ref_s[k];
-                let x = dt / tau;
-                let u = -(-x).exp_m1();
-                let cubic = if x < 1e-2 {
-                    x * x * x * (1.0 / 3.0 - x / 4.0 + 7.0 * x * x / 60.0)
-                } else {
-                    x - u - 0.5 * u * u
-                };
-                let gk = m.gamma[k];
-                let integral = ddot(hp, hp) * 0.5 * tau * u * (2.0 - u)
-                    + gk * ddot(hp, &r) * tau * tau * u * u
-                    + gk * gk * rr * tau * tau * tau * cubic;
-                out.dissipated += integral / (2.0 * g * tau);
-            }
-        }
-        (s, out)
+impl Viscoelastic {
+    /// The branch moduli g_k = gamma_k G_0 of the terms, Pa.
+    pub fn branch_moduli(&self) -> Vec<f64> {
+        self.gamma[..self.n].iter().map(|g| g * self.g0).collect()
     }
 }
 

@@ -50,8 +50,6 @@ pub struct Energies {
     pub hourglass: f64,
     /// Viscous dissipation since the start (the work account of [`super::rubber`]).
     pub viscous: f64,
-    /// The same by the small-strain dashpot rate.
-    pub dashpot: f64,
     /// Friction dissipation since the start.
     pub friction: f64,
     /// Penalty and stick energy of the contact.
@@ -254,7 +252,7 @@ impl<'m> Explicit<'m> {
     /// Every force at x^n: the rubber (history committed or not), the cords, the pressure and
     /// the contact (after the road moved by `dw` over the step before).
     fn forces(&mut self, commit: bool, dw: [f64; 3]) -> Result<(), Unstable> {
-        self.solids.update(&self.reference, &self.x, commit)?;
+        self.solids.update(&self.x, commit)?;
         self.rebar.update(&self.x);
         let (x, p) = (&self.x, self.pressure_pa);
         self.face_force
@@ -304,7 +302,6 @@ impl<'m> Explicit<'m> {
         self.energy.internal = e.stored_j + self.rebar.total_energy();
         self.energy.hourglass = e.hourglass_j;
         self.energy.viscous = e.dissipated_j;
-        self.energy.dashpot = e.dashpot_j;
         if let Some(c) = &self.contact {
             self.energy.contact = c.stored_j();
             self.energy.friction = c.friction_dissipated_j;
@@ -439,9 +436,7 @@ impl<'m> Explicit<'m> {
     fn reactions_of_sets(&mut self) {
         for (k, p) in self.prescribed.iter().enumerate() {
             let centre = match p.motion {
-                Motion::Rigid {
-                    centre, velocity, ..
-                } => std::array::from_fn(|c| centre[c] + velocity[c] * self.t),
+                Motion::Spin { centre, .. } => centre,
                 _ => [0.0; 3],
             };
             let mut r = Reaction::default();

@@ -1,49 +1,70 @@
-//! Prescribed motions of node sets in the explicit solver: a set is held, moved rigidly (the
-//! rim: translation plus spin about an axis parallel to y) or shaken harmonically; the solver
-//! places the set's prescribed components at x(t) every step and reports the force it took.
+//! Prescribed motions of node sets in the explicit solver: a set is held, spun about an axis
+//! parallel to y (the rim) or shaken harmonically; the solver places the set's prescribed
+//! components at x(t) every step and reports the force it took.
 //!
-//! Rigid motion about the centre c0 at time t: x(t) = c0 + v t + R_y(omega t) (x_start - c0),
-//! R_y(phi) = [[cos phi, 0, sin phi], [0, 1, 0], [-sin phi, 0, cos phi]], so omega > 0 moves
-//! the bottom of a wheel (z < c0_z) towards -x: the spin of a tire rolling forward along +x
-//! (the rolling crate's convention).
+//! Spin about the centre c at time t: x(t) = c + R_y(phi(t)) (x_start - c),
+//! R_y(phi) = [[cos phi, 0, sin phi], [0, 1, 0], [-sin phi, 0, cos phi]], so a spin > 0 moves
+//! the bottom of a wheel (z < c_z) towards -x: a tire rolling forward along +x (the rolling
+//! crate's convention). The spin goes linearly from omega_0 to omega_1 over the ramp T and
+//! stays there: phi = omega_0 t + (omega_1 - omega_0) t^2 / (2 T) for t <= T, and
+//! omega_0 t + (omega_1 - omega_0) (t - T/2) after.
 
 /// How a set moves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Motion {
     /// Held where it starts.
     Fixed,
-    /// Translation at `velocity` (m/s) and spin `omega_y` (rad/s) about the line through
-    /// `centre` (m, at t = 0) parallel to y.
-    Rigid {
+    /// Spin about the line through `centre` (m) parallel to y, from `omega_start` to
+    /// `omega_end` (rad/s) over `ramp_s` (s; 0: at once).
+    Spin {
         centre: [f64; 3],
-        velocity: [f64; 3],
-        omega_y: f64,
+        omega_start: f64,
+        omega_end: f64,
+        ramp_s: f64,
     },
     /// x_start + amplitude sin(omega t) (m, rad/s).
     Harmonic { amplitude: [f64; 3], omega: f64 },
 }
 
 impl Motion {
+    /// The angle turned by a spin at time `t`, rad (0 for the other motions).
+    pub fn spin_angle(&self, t: f64) -> f64 {
+        match *self {
+            Motion::Spin {
+                omega_start,
+                omega_end,
+                ramp_s,
+                ..
+            } => {
+                let dw = omega_end - omega_start;
+                if t <= 0.0 || ramp_s <= 0.0 {
+                    omega_end * t.max(0.0) + omega_start * t.min(0.0)
+                } else if t < ramp_s {
+                    omega_start * t + dw * t * t / (2.0 * ramp_s)
+                } else {
+                    omega_start * t + dw * (t - 0.5 * ramp_s)
+                }
+            }
+            _ => 0.0,
+        }
+    }
+
     /// Position at time `t` (s) of the point that starts at `start`.
     #[inline]
     pub fn position(&self, start: &[f64; 3], t: f64) -> [f64; 3] {
         match *self {
             Motion::Fixed => *start,
-            Motion::Rigid {
-                centre,
-                velocity,
-                omega_y,
-            } => {
-                let (s, c) = (omega_y * t).sin_cos();
+            Motion::Spin { centre, .. } => {
+                let (s, c) = self.spin_angle(t).sin_cos();
                 let d = [
                     start[0] - centre[0],
                     start[1] - centre[1],
                     start[2] - centre[2],
                 ];
                 [
-                    centre[0] + velocity[0] * t + c * d[0] + s * d[2],
-                    centre[1] + velocity[1] * t + d[1],
-                    centre[2] + velocity[2] * t - s * d[0] + c * d[2],
+                    centre[0] + c * d[0] + s * d[2],
+                    start[1],
+                    centre[2] - s * d[0] + c * d[2],
                 ]
             }
             Motion::Harmonic { amplitude, omega } => {
@@ -97,15 +118,28 @@ mod tests {
     use super::*;
 
     #[test]
-    fn test_rigid_spin_moves_the_bottom_backwards() {
-        let m = Motion::Rigid {
+    fn test_spin_moves_the_bottom_backwards_and_ramps_its_rate() {
+        let m = Motion::Spin {
             centre: [0.0; 3],
-            velocity: [0.0; 3],
-            omega_y: 10.0,
+            omega_start: 10.0,
+            omega_end: 10.0,
+            ramp_s: 0.0,
         };
         let p = m.position(&[0.0, 0.0, -0.3], 1e-3);
         assert!(p[0] < 0.0 && (p[0] + 0.3 * (0.01f64).sin()).abs() < 1e-15);
         // the distance to the axis is kept
         assert!((p[0].hypot(p[2]) - 0.3).abs() < 1e-15);
+        // from 10 to 20 rad/s over 1 s: 15 rad turned at 1 s, 35 at 2 s, rate continuous
+        let r = Motion::Spin {
+            centre: [0.0; 3],
+            omega_start: 10.0,
+            omega_end: 20.0,
+            ramp_s: 1.0,
+        };
+        assert!((r.spin_angle(1.0) - 15.0).abs() < 1e-12);
+        assert!((r.spin_angle(2.0) - 35.0).abs() < 1e-12);
+        let h = 1e-6;
+        let rate = |t: f64| (r.spin_angle(t + h) - r.spin_angle(t - h)) / (2.0 * h);
+        assert!((rate(0.5) - 15.0).abs() < 1e-6 && (rate(1.5) - 20.0).abs() < 1e-6);
     }
 }

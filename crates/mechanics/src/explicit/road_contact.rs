@@ -8,12 +8,17 @@
 //! f = A (p n - t) (A the node's tributary reference area).
 //!
 //! Energies (J): the penalty holds A int p dd ([`crate::contact::PenaltyLaw::energy`]), the
-//! stick spring A |t|^2 / (2 k_T); friction dissipates, per step, the return mapping's
-//! A mu p |Delta s|, plus the stick energy let go without slip where the cone shrank below the
-//! last step's traction, A (|P t_n|^2 - (mu p)^2) / (2 k_T) (all of it when the node leaves the
-//! road), and the part A (n . t_n)^2 / (2 k_T) the projection onto today's tangent plane drops
-//! (the normal turns on a texture). The road's motion does work A (p n - t) . v_road dt on the
-//! tire: the external work of the road.
+//! stick spring A |t|^2 / (2 k_T). Friction dissipates, per step, the work of the traction on
+//! the tangential slip Delta g_T = P Delta x_rel by the midpoint rule less what the spring
+//! gained:
+//!
+//! D = A [ 1/2 (P t_n + t_(n+1)) . Delta g_T - (|t_(n+1)|^2 - |t_n|^2) / (2 k_T) ],
+//!
+//! zero in stick (t_(n+1) = P t_n + k_T Delta g_T), mu p |Delta s| in steady sliding, and the
+//! spring's energy where the cone shrinks or the node leaves the road (the normal part
+//! (n . t_n)^2 / (2 k_T) the projection drops where the texture turns the normal included).
+//! The road's motion does work A (p n - t) . v_road dt on the tire: the external work of the
+//! road.
 //!
 //! Load servo: the road's vertical velocity is dw_z/dt = (W - F_z) / c (F_z the road's upward
 //! force on the tire, W the wheel load, c in N s/m), a first-order lag of time constant c / k_z
@@ -63,8 +68,12 @@ pub struct Resultants {
     pub tangential: [f64; 3],
     /// Moment of the force about the point the caller names, N m.
     pub moment: [f64; 3],
-    /// Nodes touching the road.
+    /// Nodes touching the road, and of them those sliding.
     pub touching: usize,
+    pub sliding: usize,
+    /// sum A |t| over sum A p of the touching nodes: the friction used, over mu the friction
+    /// available (1 when every node slides).
+    pub traction_over_pressure: f64,
 }
 
 /// The contact of a node set with the moving road.
@@ -144,20 +153,15 @@ impl RoadContact {
                 let nn = rp.normal;
                 let t = r.traction_pa;
                 let kept = dot(&t, &t);
-                // friction's dissipation: the return mapping's mu p |Delta s|, plus the stick
-                // energy let go without slip where the cone shrank below last step's traction
-                // (the node leaving the road lets go of all of it) and the normal part of that
-                // traction the projection on today's tangent plane drops
-                st.dissipated_j = if let Some(f) = friction {
+                // friction's dissipation: the traction's work on the slip of the step by the
+                // midpoint rule less what the stick spring gained (see the module)
+                st.dissipated_j = if friction.is_some() {
                     let sn = dot(&before, &nn);
-                    let tangential = dot(&before, &before) - sn * sn;
-                    let limit = f.mu * r.pressure_pa;
-                    let release = if r.sliding {
-                        (tangential - limit * limit).max(0.0)
-                    } else {
-                        0.0
-                    };
-                    area * (r.dissipation_j_m2 + (release + sn * sn) / (2.0 * kt))
+                    let projected: [f64; 3] = std::array::from_fn(|c| before[c] - sn * nn[c]);
+                    let sd = dot(&dx, &nn);
+                    let slip: [f64; 3] = std::array::from_fn(|c| dx[c] - sd * nn[c]);
+                    let work = 0.5 * (0..3).map(|c| (projected[c] + t[c]) * slip[c]).sum::<f64>();
+                    area * (work + (dot(&before, &before) - kept) / (2.0 * kt))
                 } else {
                     0.0
                 };
@@ -169,6 +173,7 @@ impl RoadContact {
                 st.stored_j = area * (law.energy(-rp.gap_m) + kept / (2.0 * kt));
             });
         let mut res = Resultants::default();
+        let (mut traction, mut pressure) = (0.0, 0.0);
         let c = self.moment_centre;
         for (i, st) in self.state.iter().enumerate() {
             let p = &x[self.nodes[i] as usize];
@@ -185,8 +190,15 @@ impl RoadContact {
             res.moment[2] += r[0] * f[1] - r[1] * f[0];
             if st.pressure_pa > 0.0 {
                 res.touching += 1;
+                res.sliding += usize::from(st.sliding);
+                let t = &st.traction_pa;
+                traction += a * (t[0] * t[0] + t[1] * t[1] + t[2] * t[2]).sqrt();
+                pressure += a * st.pressure_pa;
             }
             self.friction_dissipated_j += st.dissipated_j;
+        }
+        if pressure > 0.0 {
+            res.traction_over_pressure = traction / pressure;
         }
         self.last = res;
     }

@@ -1,8 +1,7 @@
 //! The rubber elements of the explicit solver: one-point hexahedra (wedges collapsed, see
 //! [`super::point_element`]) with their reference data, the rubber's history at every
-//! centre (double-buffered: read from the previous step, written for the next) and what each
-//! step leaves per element: its nodal forces, its free and hourglass energy and the dashpot
-//! energy it has dissipated since the start.
+//! centre (advanced in place) and what each step leaves per element: its nodal forces, its free
+//! and hourglass energy and the dashpot energy it has dissipated since the start.
 //!
 //! The element loop runs in parallel (rayon) and writes only the element's own slots; the
 //! nodes gather their forces afterwards ([`super::gather`]), so a step is deterministic.
@@ -31,7 +30,7 @@ pub struct ElementEnergy {
     pub hourglass_j: f64,
     /// Energy dissipated since the start, by the work account (see [`super::rubber`]).
     pub dissipated_j: f64,
-    /// The same by the small-strain dashpot rate.
+    /// The same by the dashpot rate (never negative: the share of an element).
     pub dashpot_j: f64,
 }
 
@@ -43,10 +42,8 @@ pub struct Solids<'m> {
     /// Hourglass stiffness per element, N/m.
     pub k_hg: Vec<f64>,
     pub rubber: Rubber<'m>,
-    /// Centre history at the start of the step and the one being written.
-    history: [Vec<f64>; 2],
-    /// Which of the two buffers holds the previous step's history.
-    current: usize,
+    /// Centre history, element after element.
+    history: Vec<f64>,
     /// C and the branch energy of the last committed step per element.
     strain: Vec<StrainState>,
     /// Internal force on each node slot after the last step, N.
@@ -87,8 +84,7 @@ impl<'m> Solids<'m> {
             geometry,
             k_hg,
             rubber,
-            history: [vec![0.0; len], vec![0.0; len]],
-            current: 0,
+            history: vec![0.0; len],
         })
     }
 
@@ -97,9 +93,8 @@ impl<'m> Solids<'m> {
     pub fn set_rubber(&mut self, rubber: Rubber<'m>) {
         let len = rubber.history_len().max(1) * self.slots.len();
         self.rubber = rubber;
-        self.history = [vec![0.0; len], vec![0.0; len]];
+        self.history = vec![0.0; len];
         self.strain = vec![[1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 0.0]; self.slots.len()];
-        self.current = 0;
     }
 
     /// Number of elements.
@@ -120,31 +115,27 @@ impl<'m> Solids<'m> {
     /// The history every element starts from (read by the next step), mutable: the transient
     /// rolling sets it from the steady state.
     pub fn history_mut(&mut self) -> &mut [f64] {
-        &mut self.history[self.current]
+        &mut self.history
     }
 
     /// The history of element `e` at the start of the next step.
     pub fn history_of(&self, e: usize) -> &[f64] {
         let s = self.stride();
-        &self.history[self.current][e * s..(e + 1) * s]
+        &self.history[e * s..(e + 1) * s]
     }
 
-    /// One step: every element's forces and energies at the current positions `x` (reference
-    /// `x0`), the history advanced; with `commit` the new history becomes current and the
-    /// dissipation of the step is added; without it (the forces of the start) neither, but the
-    /// strain state is taken as the one the first step starts from.
-    pub fn update(
-        &mut self,
-        x0: &[[f64; 3]],
-        x: &[[f64; 3]],
-        commit: bool,
-    ) -> Result<(), Inverted> {
+    /// One step: every element's forces and energies at the current positions `x`, the
+    /// history advanced; with `commit` the history and the dissipation of the step are kept;
+    /// without it (the forces of the start) neither, but the strain state is taken as the one
+    /// the first step starts from.
+    pub fn update(&mut self, x: &[[f64; 3]], commit: bool) -> Result<(), Inverted> {
         let stride = self.stride();
-        let [h0, h1] = &mut self.history;
-        let (prev, next) = if self.current == 0 {
-            (&*h0, h1)
+        let mut scratch;
+        let history = if commit {
+            &mut self.history
         } else {
-            (&*h1, h0)
+            scratch = self.history.clone();
+            &mut scratch
         };
         let rubber = &self.rubber;
         let (slots, geometry, k_hg) = (&self.slots, &self.geometry, &self.k_hg);
@@ -153,22 +144,16 @@ impl<'m> Solids<'m> {
             .par_iter_mut()
             .zip(self.energy.par_iter_mut())
             .zip(self.strain.par_iter_mut())
-            .zip(next.par_chunks_mut(stride))
+            .zip(history.par_chunks_mut(stride))
             .enumerate()
             .with_min_len(CHUNK)
-            .map(|(e, (((force, energy), strain), next))| {
-                let ids = &slots[e];
-                let xe: [[f64; 3]; 8] = ids.map(|n| x[n as usize]);
-                let ue: [[f64; 3]; 8] = std::array::from_fn(|a| {
-                    let r = &x0[ids[a] as usize];
-                    [xe[a][0] - r[0], xe[a][1] - r[1], xe[a][2] - r[2]]
-                });
+            .map(|(e, (((force, energy), strain), hist))| {
+                let xe: [[f64; 3]; 8] = slots[e].map(|n| x[n as usize]);
                 let geo = &geometry[e];
                 let f = geo.deformation(&xe);
-                let prev = &prev[e * stride..(e + 1) * stride];
-                match rubber.stress(e, &f, prev, next, strain) {
+                match rubber.stress(e, &f, hist, strain) {
                     Some(s) => {
-                        energy.hourglass_j = geo.forces(&s.p, k_hg[e], &ue, force);
+                        energy.hourglass_j = geo.forces(&s.p, &f, k_hg[e], &xe, force);
                         energy.stored_j = s.stored * geo.volume;
                         if commit {
                             energy.dissipated_j += s.dissipated * geo.volume;
@@ -184,9 +169,6 @@ impl<'m> Solids<'m> {
             .unwrap_or(usize::MAX);
         if inverted != usize::MAX {
             return Err(Inverted { element: inverted });
-        }
-        if commit {
-            self.current = 1 - self.current;
         }
         Ok(())
     }
