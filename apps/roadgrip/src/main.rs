@@ -27,7 +27,7 @@ enum Command {
     /// Inflate and load the tire on a flat road: footprint, load-deflection (stage tire-static).
     TireStatic(Box<roadgrip_structure::cli::Args>),
     /// Roll the tire on the road (stage tire-roll; `steady`: free rolling, braking, traction,
-    /// cornering).
+    /// cornering; `transient`: over a pavement texture in time).
     TireRoll(Box<roadgrip_rolling::cli::Args>),
     /// Heat sources of the rolling tire on the cross-section (stage dissipate).
     Dissipate(Box<roadgrip_dissipation::cli::Args>),
@@ -42,7 +42,8 @@ enum Command {
         #[arg(long)]
         quiet: bool,
         /// Leave a stage out of the chain (repeatable), e.g. `--skip tire-static --skip
-        /// tire-roll` for a quick run; the run record lists it as skipped.
+        /// tire-roll --skip tire-roll-transient --skip dissipate` for a quick run; the run
+        /// record lists it as skipped.
         #[arg(long, value_name = "STAGE")]
         skip: Vec<String>,
     },

@@ -13,6 +13,8 @@ pub const TIRE_MESH: &str = "tire_mesh.ron";
 /// The static footprint state of tire-static, in its stage directory.
 pub const FOOTPRINT: &str = "footprint.ron";
 /// The steady-rolling state of tire-roll, in its stage directory.
+/// The pavement stage's surface.
+pub const SURFACE: &str = "surface.ron";
 pub const ROLLING: &str = "rolling.ron";
 /// The heat sources of dissipate, in its stage directory.
 pub const HEAT_SOURCE: &str = "heat_source.ron";

@@ -51,6 +51,12 @@ const NEEDS: &[(&str, &str, &str)] = &[
     ("tire-heat", "tire-mesh", "tire-mesh/tire_mesh.ron"),
     ("tire-roll", "tire-static", "tire-static/footprint.ron"),
     ("tire-roll", "prony-fit", "prony-fit/material.ron"),
+    ("tire-roll-transient", "tire-roll", "tire-roll/rolling.ron"),
+    (
+        "tire-roll-transient",
+        "pave-surface",
+        "pave-surface/surface.ron",
+    ),
     ("dissipate", "tire-roll", "tire-roll/rolling.ron"),
     ("dissipate", "tire-mesh", "tire-mesh/tire_mesh.ron"),
 ];

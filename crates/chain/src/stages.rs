@@ -3,7 +3,7 @@
 //! runs it. `roadgrip run` and `roadgrip sweep` both go through this table, so a stage is called
 //! one way in both.
 
-use crate::layout::{Upstream, FOOTPRINT, HEAT_SOURCE, MATERIAL, ROLLING, TIRE_MESH};
+use crate::layout::{Upstream, FOOTPRINT, HEAT_SOURCE, MATERIAL, ROLLING, SURFACE, TIRE_MESH};
 use crate::mesher::TireMesher;
 use roadgrip_state::operating::Operating;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -181,6 +181,31 @@ pub const STAGES: &[Stage] = &[
             "wall_time",
         ],
         run: tire_roll,
+    },
+    Stage {
+        name: "tire-roll-transient",
+        needs: &["tire-roll", "pave-surface"],
+        uses: &[],
+        inputs: |_| Ok(vec![("length_m", TRANSIENT_LENGTH_M.to_string())]),
+        writes: &[
+            "mu_x",
+            "mu_y",
+            "mu_hysteretic",
+            "mu_interface",
+            "energy_error",
+            "hourglass_fraction",
+            "time_step",
+            "steps",
+            "element_updates_per_s",
+        ],
+        headline: &[
+            "mu_x",
+            "mu_hysteretic",
+            "mu_interface",
+            "energy_error",
+            "wall_time",
+        ],
+        run: tire_roll_transient,
     },
     Stage {
         name: "dissipate",
@@ -511,6 +536,35 @@ fn tire_roll(call: &StageCall) -> StageResult {
     }
     cfg.plots = call.plots;
     roadgrip_rolling::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())
+}
+
+/// Texture the chain's transient run crosses, m: long enough for the patch's centre to cross
+/// a stretch of the mix, short enough for the mesh's refined arc (docs/transient.md).
+const TRANSIENT_LENGTH_M: f64 = 0.06;
+
+/// Stage 3c: the steady state at the scenario's slip rolled over the scenario's mix.
+fn tire_roll_transient(call: &StageCall) -> StageResult {
+    let op = &call.scenario.operating;
+    let rolling = call.upstream.file("tire-roll", ROLLING).ok_or_else(|| {
+        "tire-roll-transient needs the rolling state written by the tire-roll stage, which has \
+         not run"
+            .to_string()
+    })?;
+    let surface = call.upstream.file("pave-surface", SURFACE).ok_or_else(|| {
+        "tire-roll-transient needs the surface written by the pave-surface stage, which has \
+         not run"
+            .to_string()
+    })?;
+    let mut cfg = roadgrip_rolling::transient::Config::new(
+        rolling,
+        Some(surface),
+        op.slip_ratio,
+        TRANSIENT_LENGTH_M,
+    );
+    cfg.slip_angle_deg = op.slip_angle_deg;
+    cfg.mu = Some(op.interface_mu());
+    cfg.plots = call.plots;
+    roadgrip_rolling::transient::run::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
 /// Stage 6: the empirical hydroplaning speeds at the scenario's inflation pressure (the

@@ -141,9 +141,9 @@ fn run(n: usize, steps: usize, law: &Viscoelastic) -> (f64, f64, usize) {
     // the element loop alone
     let t = Instant::now();
     for _ in 0..steps {
-        ex.solids.update(&ex.x, true).unwrap();
+        ex.parts.solids.update(&ex.x, true).unwrap();
     }
-    let elements = ex.solids.len();
+    let elements = ex.parts.solids.len();
     (whole, t.elapsed().as_secs_f64(), elements)
 }
 

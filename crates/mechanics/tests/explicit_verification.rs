@@ -236,14 +236,14 @@ fn test_free_elastic_block_hits_the_road_bounces_and_conserves_energy() {
         let e = &ex.energy;
         let total = e.kinetic + e.internal + e.hourglass + e.contact + e.friction;
         worst = worst.max((total / k0 - 1.0).abs());
-        touched |= ex.contact.as_ref().unwrap().last.touching > 0;
+        touched |= ex.parts.contact.as_ref().unwrap().last.touching > 0;
     }
     let vz: f64 =
         ex.v.iter()
-            .zip(&ex.mass)
+            .zip(&ex.parts.mass)
             .map(|(v, m)| v[2] * m)
             .sum::<f64>()
-            / ex.mass.iter().sum::<f64>();
+            / ex.parts.mass.iter().sum::<f64>();
     println!(
         "bounce: worst |E/E0 - 1| {worst:.2e}, rebound velocity {vz:.3} m/s, {} steps of {:.2e} s",
         ex.steps, ex.dt
@@ -361,10 +361,10 @@ fn test_block_sliding_with_coulomb_friction_decelerates_at_mu_g() {
         [0.0, 0.0, -g],
         0.9,
     );
-    let total_mass: f64 = ex.mass.iter().sum();
+    let total_mass: f64 = ex.parts.mass.iter().sum();
     let vx = |ex: &Explicit| -> f64 {
         ex.v.iter()
-            .zip(&ex.mass)
+            .zip(&ex.parts.mass)
             .map(|(v, m)| v[0] * m)
             .sum::<f64>()
             / total_mass
@@ -464,13 +464,13 @@ fn drag_over_sine(law: Option<&Viscoelastic>) -> (f64, f64, f64, f64) {
         ex.step().unwrap();
     }
     // the road's height held from here on: its work is the drag's alone
-    ex.contact.as_mut().unwrap().servo = None;
+    ex.parts.contact.as_mut().unwrap().servo = None;
     let (t0, d0) = (ex.t, ex.energy.viscous);
     let (mut fx, mut fz, mut n) = (0.0, 0.0, 0usize);
     let mut worst = 0.0f64;
     while ex.t < t0 + 2.0 * wavelength / speed {
         ex.step().unwrap();
-        let r = ex.contact.as_ref().unwrap().last;
+        let r = ex.parts.contact.as_ref().unwrap().last;
         fx += r.force[0];
         fz += r.force[2];
         n += 1;

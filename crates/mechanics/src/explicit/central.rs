@@ -82,19 +82,8 @@ pub struct Reaction {
 
 /// The explicit model and its state.
 pub struct Explicit<'m> {
-    /// Reference node positions, m.
-    pub reference: Vec<[f64; 3]>,
-    /// Lumped mass per node, kg.
-    pub mass: Vec<f64>,
-    pub solids: Solids<'m>,
-    pub rebar: Rebar,
-    pub faces: Vec<Face>,
-    /// Inflation pressure on `faces`, Pa.
-    pub pressure_pa: f64,
-    /// A body acceleration on every node (gravity), m/s^2.
-    pub body_acceleration: [f64; 3],
-    pub contact: Option<RoadContact>,
-    pub prescribed: Vec<Prescribed>,
+    /// What the model is made of.
+    pub parts: Parts<'m>,
     /// Positions now (x^n), at the step before, and at the start, m.
     pub x: Vec<[f64; 3]>,
     x_prev: Vec<[f64; 3]>,
@@ -164,40 +153,21 @@ impl<'m> Explicit<'m> {
         v0: Vec<[f64; 3]>,
         dt: f64,
     ) -> Result<Self, Unstable> {
-        let Parts {
-            reference,
-            mass,
-            solids,
-            rebar,
-            faces,
-            pressure_pa,
-            body_acceleration,
-            contact,
-            prescribed,
-        } = parts;
-        let n = reference.len();
-        let (fixed_mask, fixed_set) = fixed_components(n, &prescribed);
-        let solid_nodes = Incidence::new(n, solids.slots.iter().flatten().copied());
-        let rebar_nodes = Incidence::new(n, rebar.nodes.iter().flatten().copied());
+        let n = parts.reference.len();
+        let (fixed_mask, fixed_set) = fixed_components(n, &parts.prescribed);
+        let solid_nodes = Incidence::new(n, parts.solids.slots.iter().flatten().copied());
+        let rebar_nodes = Incidence::new(n, parts.rebar.nodes.iter().flatten().copied());
         let face_nodes = Incidence::new(
             n,
-            faces.iter().flat_map(|f| {
+            parts.faces.iter().flat_map(|f| {
                 let ids = f.nodes();
                 (0..4).map(move |a| ids.get(a).copied().unwrap_or(ids[0]))
             }),
         );
-        let n_faces = faces.len();
-        let n_sets = prescribed.len();
+        let n_faces = parts.faces.len();
+        let n_sets = parts.prescribed.len();
         let mut ex = Explicit {
-            reference,
-            mass,
-            solids,
-            rebar,
-            faces,
-            pressure_pa,
-            body_acceleration,
-            contact,
-            prescribed,
+            parts,
             x_prev: x0_current.clone(),
             x_start: x0_current.clone(),
             x: x0_current,
@@ -227,20 +197,21 @@ impl<'m> Explicit<'m> {
         for i in 0..n {
             for c in 0..3 {
                 if ex.fixed_mask[i] & (1 << c) != 0 {
-                    let m = &ex.prescribed[ex.fixed_set[i] as usize].motion;
+                    let m = &ex.parts.prescribed[ex.fixed_set[i] as usize].motion;
                     let before = m.position(&ex.x_start[i], -dt)[c];
                     ex.v[i][c] = (ex.x[i][c] - before) / dt;
-                } else if ex.mass[i] > 0.0 {
-                    let f =
-                        ex.f_ext[i][c] + ex.mass[i] * ex.body_acceleration[c] + ex.f_contact[i][c]
-                            - ex.f_int[i][c];
-                    ex.v[i][c] -= 0.5 * dt * f / ex.mass[i];
+                } else if ex.parts.mass[i] > 0.0 {
+                    let f = ex.f_ext[i][c]
+                        + ex.parts.mass[i] * ex.parts.body_acceleration[c]
+                        + ex.f_contact[i][c]
+                        - ex.f_int[i][c];
+                    ex.v[i][c] -= 0.5 * dt * f / ex.parts.mass[i];
                 }
             }
         }
         ex.energy.kinetic =
             ex.v.iter()
-                .zip(&ex.mass)
+                .zip(&ex.parts.mass)
                 .map(|(v, m)| 0.5 * m * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]))
                 .sum();
         ex.account();
@@ -252,12 +223,12 @@ impl<'m> Explicit<'m> {
     /// Every force at x^n: the rubber (history committed or not), the cords, the pressure and
     /// the contact (after the road moved by `dw` over the step before).
     fn forces(&mut self, commit: bool, dw: [f64; 3]) -> Result<(), Unstable> {
-        self.solids.update(&self.x, commit)?;
-        self.rebar.update(&self.x);
-        let (x, p) = (&self.x, self.pressure_pa);
+        self.parts.solids.update(&self.x, commit)?;
+        self.parts.rebar.update(&self.x);
+        let (x, p) = (&self.x, self.parts.pressure_pa);
         self.face_force
             .par_iter_mut()
-            .zip(&self.faces)
+            .zip(&self.parts.faces)
             .with_min_len(512)
             .for_each(|(out, face)| {
                 let mut r = [0.0; 12];
@@ -272,14 +243,14 @@ impl<'m> Explicit<'m> {
                 // pressure_face gives the residual -f_ext (a triangle leaves its fourth zero)
                 *out = std::array::from_fn(|a| std::array::from_fn(|c| -r[3 * a + c]));
             });
-        if let Some(c) = &mut self.contact {
+        if let Some(c) = &mut self.parts.contact {
             c.update(&self.x, &self.x_prev, &dw);
             for (i, &n) in c.nodes.iter().enumerate() {
                 self.f_contact[n as usize] = c.state[i].force;
             }
         }
-        let sf = self.solids.force.as_flattened();
-        let rf = self.rebar.force.as_flattened();
+        let sf = self.parts.solids.force.as_flattened();
+        let rf = self.parts.rebar.force.as_flattened();
         let ff = self.face_force.as_flattened();
         let (sn, rn, fnn) = (&self.solid_nodes, &self.rebar_nodes, &self.face_nodes);
         self.f_int
@@ -298,11 +269,11 @@ impl<'m> Explicit<'m> {
 
     /// The material side of the account at x^n.
     fn account(&mut self) {
-        let e = self.solids.energies();
-        self.energy.internal = e.stored_j + self.rebar.total_energy();
+        let e = self.parts.solids.energies();
+        self.energy.internal = e.stored_j + self.parts.rebar.total_energy();
         self.energy.hourglass = e.hourglass_j;
         self.energy.viscous = e.dissipated_j;
-        if let Some(c) = &self.contact {
+        if let Some(c) = &self.parts.contact {
             self.energy.contact = c.stored_j();
             self.energy.friction = c.friction_dissipated_j;
         }
@@ -330,9 +301,12 @@ impl<'m> Explicit<'m> {
         let dw = if self.steps == 0 {
             [0.0; 3]
         } else {
-            self.contact.as_mut().map_or([0.0; 3], |c| c.advance(dt))
+            self.parts
+                .contact
+                .as_mut()
+                .map_or([0.0; 3], |c| c.advance(dt))
         };
-        let road_v = self.contact.as_ref().map(|c| c.velocity());
+        let road_v = self.parts.contact.as_ref().map(|c| c.velocity());
         if self.steps > 0 {
             self.forces(true, dw)?;
         } else {
@@ -340,9 +314,9 @@ impl<'m> Explicit<'m> {
             self.forces(true, [0.0; 3])?;
         }
         let (f_int, f_ext, f_c) = (&self.f_int, &self.f_ext, &self.f_contact);
-        let (mass, fixed_mask, fixed_set) = (&self.mass, &self.fixed_mask, &self.fixed_set);
-        let (prescribed, x_start) = (&self.prescribed, &self.x_start);
-        let g = self.body_acceleration;
+        let (mass, fixed_mask, fixed_set) = (&self.parts.mass, &self.fixed_mask, &self.fixed_set);
+        let (prescribed, x_start) = (&self.parts.prescribed, &self.x_start);
+        let g = self.parts.body_acceleration;
         let sums = self
             .x
             .par_iter_mut()
@@ -402,7 +376,7 @@ impl<'m> Explicit<'m> {
         if let Some(node) = sums.bad {
             return Err(Unstable::NonFinite { node });
         }
-        let road = match (&self.contact, road_v) {
+        let road = match (&self.parts.contact, road_v) {
             (Some(c), Some(vr)) => {
                 let f = c.last.force;
                 f[0] * vr[0] + f[1] * vr[1] + f[2] * vr[2]
@@ -434,7 +408,7 @@ impl<'m> Explicit<'m> {
 
     /// Sum the drive reactions per prescribed set.
     fn reactions_of_sets(&mut self) {
-        for (k, p) in self.prescribed.iter().enumerate() {
+        for (k, p) in self.parts.prescribed.iter().enumerate() {
             let centre = match p.motion {
                 Motion::Spin { centre, .. } => centre,
                 _ => [0.0; 3],

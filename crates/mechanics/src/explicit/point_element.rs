@@ -206,23 +206,16 @@ mod tests {
     use super::*;
 
     /// Signs of the eight nodes in the reference cube (Abaqus C3D8 order).
-    const SIGNS: [[f64; 3]; 8] = [
-        [-1.0, -1.0, -1.0],
-        [1.0, -1.0, -1.0],
-        [1.0, 1.0, -1.0],
-        [-1.0, 1.0, -1.0],
-        [-1.0, -1.0, 1.0],
-        [1.0, -1.0, 1.0],
-        [1.0, 1.0, 1.0],
-        [-1.0, 1.0, 1.0],
-    ];
+    fn signs() -> [[f64; 3]; 8] {
+        *Hex8::nodes()
+    }
 
     fn brick() -> [[f64; 3]; 8] {
         std::array::from_fn(|a| {
             [
-                0.5 * (1.0 + SIGNS[a][0]) * 0.02 + 0.001 * SIGNS[a][1] * SIGNS[a][2],
-                0.5 * (1.0 + SIGNS[a][1]) * 0.01,
-                0.5 * (1.0 + SIGNS[a][2]) * 0.005 + 0.0005 * SIGNS[a][0],
+                0.5 * (1.0 + signs()[a][0]) * 0.02 + 0.001 * signs()[a][1] * signs()[a][2],
+                0.5 * (1.0 + signs()[a][1]) * 0.01,
+                0.5 * (1.0 + signs()[a][2]) * 0.005 + 0.0005 * signs()[a][0],
             ]
         })
     }
@@ -253,7 +246,7 @@ mod tests {
             }
         }
         for a in 0..8 {
-            let s = SIGNS[a];
+            let s = signs()[a];
             assert_eq!(
                 [H[0][a], H[1][a], H[2][a], H[3][a]],
                 [s[0] * s[1], s[1] * s[2], s[2] * s[0], s[0] * s[1] * s[2]]

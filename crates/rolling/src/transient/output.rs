@@ -64,7 +64,7 @@ impl Window {
     fn snapshot(ex: &Explicit<'_>) -> (f64, Vec<f64>, f64, f64) {
         (
             ex.energy_t,
-            ex.solids.energy.iter().map(|e| e.dashpot_j).collect(),
+            ex.parts.solids.energy.iter().map(|e| e.dashpot_j).collect(),
             ex.energy.viscous,
             ex.energy.friction,
         )
@@ -73,7 +73,7 @@ impl Window {
     /// Look at the model after a step.
     pub fn observe(&mut self, ex: &Explicit<'_>) {
         let t = ex.energy_t;
-        let c = ex.contact.as_ref().expect("the tire has a road");
+        let c = ex.parts.contact.as_ref().expect("the tire has a road");
         if self.entered.is_none() && t >= self.planned_s[0] {
             self.entered = Some(Self::snapshot(ex));
             self.node_friction_j = vec![0.0; c.nodes.len()];
@@ -109,7 +109,7 @@ impl Window {
 /// The contact nodes touching the road now, with the friction power `friction_w` per node (W)
 /// where given.
 fn contact_nodes(ex: &Explicit<'_>, friction_w: Option<&[f64]>) -> Vec<ContactNode> {
-    let c = ex.contact.as_ref().expect("the tire has a road");
+    let c = ex.parts.contact.as_ref().expect("the tire has a road");
     let v_road = c.velocity();
     c.nodes
         .iter()
@@ -196,14 +196,14 @@ fn frame(ex: &Explicit<'_>, model: &Model) -> UnstructuredGrid {
     push_solids(&mut g, &model.solids);
     let disp =
         ex.x.iter()
-            .zip(&ex.reference)
+            .zip(&ex.parts.reference)
             .flat_map(|(x, x0)| [x[0] - x0[0], x[1] - x0[1], x[2] - x0[2]])
             .collect();
     g.point_data.push(DataArray::vector("displacement_m", disp));
     let vel = ex.v.iter().flat_map(|v| *v).collect();
     g.point_data.push(DataArray::vector("velocity_m_s", vel));
     let (mut p, mut sh) = (vec![0.0; n], vec![0.0; 3 * n]);
-    if let Some(c) = &ex.contact {
+    if let Some(c) = &ex.parts.contact {
         for (i, &k) in c.nodes.iter().enumerate() {
             let k = k as usize;
             p[k] = c.state[i].pressure_pa;
@@ -216,10 +216,11 @@ fn frame(ex: &Explicit<'_>, model: &Model) -> UnstructuredGrid {
         .push(DataArray::scalar("contact_pressure_pa", p));
     g.point_data.push(DataArray::vector("contact_shear_pa", sh));
     let per_volume = |f: fn(&roadgrip_mechanics::explicit::solids::ElementEnergy) -> f64| {
-        ex.solids
+        ex.parts
+            .solids
             .energy
             .iter()
-            .zip(&ex.solids.geometry)
+            .zip(&ex.parts.solids.geometry)
             .map(|(en, g)| f(en) / g.volume)
             .collect::<Vec<f64>>()
     };
@@ -289,7 +290,7 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
         .collect();
     let mut contact = run.window.middle.clone().unwrap_or_default();
     // the friction power per node of the window on the nodes of the middle's print
-    if let Some(c) = &ex.contact {
+    if let Some(c) = &ex.parts.contact {
         let index: std::collections::HashMap<u32, usize> =
             c.nodes.iter().enumerate().map(|(i, &n)| (n, i)).collect();
         for cn in &mut contact {
@@ -345,7 +346,11 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
             friction_w,
             relative_error: ex.energy_error(),
         },
-        loaded_radius_m: -(ex.contact.as_ref().map_or(0.0, |c| c.road.z0_m() + c.w[2])),
+        loaded_radius_m: -(ex
+            .parts
+            .contact
+            .as_ref()
+            .map_or(0.0, |c| c.road.z0_m() + c.w[2])),
         newton_iterations: 0,
         converged: span.is_some(),
     };
@@ -451,7 +456,7 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
     // where the hourglass energy sits at the end, by region of the mesh
     let mut by_region = vec![0.0; inp.mesh.regions.len()];
     if let Some(m3) = &inp.mesh.mesh3d {
-        for (e, en) in ex.solids.energy.iter().enumerate() {
+        for (e, en) in ex.parts.solids.energy.iter().enumerate() {
             if let Some(&r) = m3.cell_region.get(e) {
                 if let Some(b) = by_region.get_mut(r as usize) {
                     *b += en.hourglass_j;

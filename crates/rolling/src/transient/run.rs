@@ -315,7 +315,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
          at node {}), {} steps to {:.2} ms",
         n_elements,
         m.membranes.len(),
-        ex.contact.as_ref().map_or(0, |c| c.nodes.len()),
+        ex.parts.contact.as_ref().map_or(0, |c| c.nodes.len()),
         dt,
         cfg.safety,
         step.critical_s,
@@ -420,7 +420,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
 
 /// The sample of the step just taken.
 fn sample(ex: &Explicit<'_>, energy_error: f64) -> Sample {
-    let c = ex.contact.as_ref().expect("the tire has a road");
+    let c = ex.parts.contact.as_ref().expect("the tire has a road");
     let r = c.last;
     Sample {
         t_s: ex.energy_t,
