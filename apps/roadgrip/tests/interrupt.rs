@@ -30,6 +30,8 @@ fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_fi
             "--skip",
             "tire-roll",
             "--skip",
+            "tire-roll-transient",
+            "--skip",
             "dissipate",
             "--out",
         ])
