@@ -217,6 +217,22 @@ fn transient_over_sma(dir: &Path, rolling: &Path, mesh: &Path) {
     .unwrap();
     let heat: f64 = diss.get("heat_viscous").unwrap().parse().unwrap();
     assert!(heat > 0.0 && heat.is_finite(), "heat_viscous {heat}");
+    // a run held to an energy error it cannot keep stops at once, says where, and its state
+    // records the failure
+    let mut strict = cfg.clone();
+    strict.max_energy_error = 1e-14;
+    let failed = dir.join("tire-roll-transient-strict");
+    let e = roadgrip_rolling::transient::run::run(&strict, &failed)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("energy error") && e.contains("at step"), "{e}");
+    let doc = roadgrip_state::read_record::<Rolling>(&failed.join("rolling.ron")).unwrap();
+    assert!(
+        matches!(&doc.provenance.outcome, RunOutcome::Failed { message } if message.contains("energies")),
+        "{:?}",
+        doc.provenance.outcome
+    );
+    assert!(failed.join("history.csv").exists());
     // a transient state is no start for another transient run
     let mut again = cfg.clone();
     again.from = out.join("rolling.ron");
