@@ -47,6 +47,20 @@ done
 "$BIN/pave-surface" --ct "$OUT/pave-ct-slices" --voxel 0.25mm --thresholds 70,155 \
     --out "$OUT/pave-PA-ct"
 
+# --- Stage 3 (transient): the rolling tire at 20 % slip over 60 mm of each mix, and on the smooth
+# road (the cross-check against the steady point): friction and its hysteretic part -----------
+if [ -f "$OUT/roll/rolling.ron" ]; then
+    for mix in SMA UTS PA AC-10; do
+        "$BIN/tire-roll" transient --from "$OUT/roll/rolling.ron" \
+            --surface "$OUT/pave-$mix/surface.ron" --slip-ratio 0.2 --length 60mm \
+            --out "$OUT/roll-transient-$mix" \
+            || echo "study: tire-roll transient on $mix stopped; see $OUT/roll-transient-$mix/rolling.ron"
+    done
+    "$BIN/tire-roll" transient --from "$OUT/roll/rolling.ron" --smooth --slip-ratio 0.2 \
+        --length 60mm --out "$OUT/roll-transient-smooth" \
+        || echo "study: tire-roll transient on the smooth road stopped"
+fi
+
 # --- tire-mesh: the tires of the study (thesis 3.3, 7.2) ---------------------------------
 # PIARC 165R15 smooth (default mesh), the ASTM E501 rib tire new and worn, the patterned
 # passenger tire; each writes tire_mesh.ron, tire2d/3d.vtu, tire2d/3d.inp, summary.csv.
