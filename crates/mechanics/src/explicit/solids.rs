@@ -118,12 +118,6 @@ impl<'m> Solids<'m> {
         &mut self.history
     }
 
-    /// The history of element `e` at the start of the next step.
-    pub fn history_of(&self, e: usize) -> &[f64] {
-        let s = self.stride();
-        &self.history[e * s..(e + 1) * s]
-    }
-
     /// One step: every element's forces and energies at the current positions `x`, the
     /// history advanced; with `commit` the history and the dissipation of the step are kept;
     /// without it (the forces of the start) neither, but the strain state is taken as the one

@@ -83,7 +83,7 @@ impl Window {
                 *acc += st.dissipated_j;
             }
             if self.middle.is_none() && t >= 0.5 * (self.planned_s[0] + self.planned_s[1]) {
-                self.middle = Some(contact_nodes(ex, None));
+                self.middle = Some(contact_nodes(ex));
             }
             if t >= self.planned_s[1] {
                 self.left = Some(Self::snapshot(ex));
@@ -106,9 +106,9 @@ impl Window {
     }
 }
 
-/// The contact nodes touching the road now, with the friction power `friction_w` per node (W)
-/// where given.
-fn contact_nodes(ex: &Explicit<'_>, friction_w: Option<&[f64]>) -> Vec<ContactNode> {
+/// The contact nodes touching the road now (their friction power filled in at the end from the
+/// window's energies).
+fn contact_nodes(ex: &Explicit<'_>) -> Vec<ContactNode> {
     let c = ex.parts.contact.as_ref().expect("the tire has a road");
     let v_road = c.velocity();
     c.nodes
@@ -125,7 +125,7 @@ fn contact_nodes(ex: &Explicit<'_>, friction_w: Option<&[f64]>) -> Vec<ContactNo
                 shear_pa: [-st.traction_pa[0], -st.traction_pa[1]],
                 slip_velocity_m_s: [v[0] - v_road[0], v[1] - v_road[1]],
                 sticking: !st.sliding,
-                friction_power_w: friction_w.map_or(0.0, |f| f[i]),
+                friction_power_w: 0.0,
             }
         })
         .collect()
@@ -248,6 +248,9 @@ pub struct Run<'a> {
     pub record: &'a Record,
     pub window: &'a Window,
     pub frames: &'a Frames,
+    /// The model's rings and each element's section cell.
+    pub rings: &'a crate::streamline::Streamlines,
+    pub section: &'a [u32],
     /// The run's spin (rad/s) and interface friction coefficient.
     pub omega: f64,
     pub mu: f64,
@@ -299,13 +302,7 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
             }
         }
     }
-    let rings = crate::streamline::Streamlines::new(
-        &run.model.nodes,
-        run.model.solids.iter().map(|s| s.nodes()),
-    )
-    .map_err(|e| Error::Model(e.to_string()))?;
-    let section = crate::section::section_cells(&inp.mesh)
-        .map_err(|e| Error::Input(format!("{}: {e}", inp.mesh_path.display())))?;
+    let (rings, section) = (run.rings, run.section);
     let ring_losses = (0..rings.n_element_rings())
         .map(|k| {
             let ring = rings.element_ring(k);

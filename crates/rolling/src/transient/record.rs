@@ -42,7 +42,7 @@ pub struct Record {
 }
 
 /// Window averages.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Averages {
     pub force_n: [f64; 3],
     pub moment_nm: [f64; 3],
@@ -128,7 +128,18 @@ impl Record {
             .collect();
         let n = w.len();
         if n == 0 {
-            return Averages::default();
+            // the run never reached the window: no figure, rather than a zero one
+            let nan = f64::NAN;
+            return Averages {
+                force_n: [nan; 3],
+                moment_nm: [nan; 3],
+                axle_torque_nm: nan,
+                mu_x: [nan; 2],
+                mu_y: [nan; 2],
+                mu_hysteretic: nan,
+                mu_interface: nan,
+                samples: 0,
+            };
         }
         let mean = |f: &dyn Fn(&Sample) -> f64| w.iter().map(|s| f(s)).sum::<f64>() / n as f64;
         let std = |f: &dyn Fn(&Sample) -> f64| {

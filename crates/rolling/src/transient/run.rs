@@ -19,7 +19,7 @@ use roadgrip_mechanics::explicit::{
     StepInputs, Unstable,
 };
 use roadgrip_mechanics::model::{tributary_areas, Face};
-use roadgrip_mechanics::tire::{boundary_faces, TireMaterials, TireModel};
+use roadgrip_mechanics::tire::{boundary_faces, TireModel};
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::progress::{Progress, ProgressMode, TimeStatus};
@@ -175,15 +175,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let alpha = cfg.slip_angle_deg.to_radians();
     let omega = (1.0 - cfg.slip_ratio) * speed / r_e;
     // the model as the steady run built it
-    let mut mats = TireMaterials::from_mesh(
-        &inp.mesh,
-        NeoHooke {
-            g: fp.rubber_shear_modulus_pa,
-            k: fp.rubber_bulk_modulus_pa,
-        },
-    );
-    mats.rebar_youngs_pa = fp.rebar_youngs_pa.clone();
-    let tm = TireModel::build(&inp.mesh, &mats, &inp.mesh_path.display().to_string())?;
+    let tm = crate::stage::footprint_model(fp, &inp.mesh, &inp.mesh_path)?;
     let m = &tm.model;
     let rings = Streamlines::new(&m.nodes, m.solids.iter().map(|s| s.nodes()))
         .map_err(|e| Error::Model(e.to_string()))?;
@@ -396,6 +388,8 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         record: &record,
         window: &window,
         frames: &frames,
+        rings: &rings,
+        section: &section,
         omega,
         mu,
         worst_energy_error: worst_error,
