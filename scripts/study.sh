@@ -108,7 +108,9 @@ fi
 # Empirical speeds at the PIARC inflation pressure over a 5 mm film; the dam break at two
 # resolutions (front convergence and Martin & Moyce); still water; the rigid tire
 # over a 7 mm film: the loaded FE tire of the static stage (its footprint state) and, for
-# comparison, the geometric plane-cut PIARC 165R15.
+# comparison, the geometric plane-cut PIARC 165R15; the deforming FE tire in the film (hydro II,
+# `hydroplane tire`), free rolling and locked, and the ASTM E524 NASA set (coarse mesh, 4.8 kN,
+# 110-260 kPa) of docs/validation.md.
 cargo build --release -q -p hydroplane
 "$BIN/hydroplane" empirical --pressure 200kPa --water-depth 5mm --mtd 1mm --tread-depth 8mm \
   --footprint-aspect 0.66 --out "$OUT/hydro-empirical"
@@ -121,4 +123,20 @@ done
   --water-depth 7mm --speeds 40,60,80,100,120km/h --cell 4mm --quiet --out "$OUT/hydro-rigid-tire"
 "$BIN/hydroplane" rigid-tire --footprint "$OUT/static/footprint.ron" \
   --water-depth 7mm --speeds 40,60,80,100,120km/h --cell 4mm --quiet --out "$OUT/hydro-rigid-tire-fe"
+"$BIN/hydroplane" tire --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
+  --water-depth 7mm --speeds 60,70,80km/h --cell 4mm --quiet --out "$OUT/hydro-tire" \
+  || echo "study: hydroplane tire stopped; see $OUT/hydro-tire/hydro.ron"
+"$BIN/hydroplane" tire --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
+  --water-depth 7mm --speeds 50,60,70km/h --slip-ratio 1 --cell 4mm --quiet \
+  --out "$OUT/hydro-tire-locked" || echo "study: hydroplane tire (locked) stopped"
+cargo build --release -q -p tire-static
+for p in 110 170 260; do
+  "$BIN/tire-static" --preset astm-e524 --pressure ${p}kPa --loads 4800N --segments 24 \
+    --element-size 16mm --quiet --out "$OUT/static-e524-$p"
+  nasa=$(awk -v p="$p" 'BEGIN { printf "%.0f", 6.36 * sqrt(p) }')
+  "$BIN/hydroplane" tire --footprint "$OUT/static-e524-$p/footprint.ron" --material "$MATERIAL" \
+    --water-depth 7mm --speeds "$((nasa * 3 / 4)),$((nasa * 9 / 10)),${nasa}km/h" --cell 4mm \
+    --max-iterations 6 --tolerance 0.03 --quiet --out "$OUT/hydro-tire-e524-$p" \
+    || echo "study: hydroplane tire on the E524 at $p kPa stopped"
+done
 echo "study: hydro results in $OUT/hydro-*"

@@ -1,6 +1,6 @@
 //! Helpers of the workspace integration tests (stages chained through their state files).
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// A fresh, empty scratch directory for one test.
 pub fn scratch(name: &str) -> PathBuf {
@@ -24,4 +24,25 @@ pub fn piarc_mesh(out: PathBuf) {
         out: Some(out),
     };
     roadgrip_tiremesh::cli::run(&args).expect("tire-mesh on the PIARC preset");
+}
+
+/// The static footprint of the coarse PIARC 165R15 (24 segments, 16 mm section elements: about
+/// 20 000 unknowns, the footprint within 1 % of the default mesh's) at 200 kPa and `load_n`
+/// with the rubber `material`, written by the tire-static stage into `dir/tire-static`.
+pub fn coarse_piarc_footprint(dir: &Path, material: &Path, load_n: f64) -> PathBuf {
+    use roadgrip_structure::cli::{run_with, Args, CaseArgs, RunArgs};
+    let fp_dir = dir.join("tire-static");
+    let mut case = CaseArgs::for_tire(None, Some("piarc-165r15".into()), fp_dir.clone());
+    case.material = Some(material.to_path_buf());
+    case.segments = Some(24);
+    case.element_size = Some("16mm".into());
+    let args = Args {
+        command: None,
+        run: RunArgs {
+            case,
+            loads: format!("{load_n}N"),
+        },
+    };
+    run_with(&args, Some(&roadgrip_chain::TireMesher)).expect("tire-static on the coarse PIARC");
+    fp_dir
 }

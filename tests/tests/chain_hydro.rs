@@ -1,6 +1,8 @@
 //! The hydro stage chained through its state files: the empirical step at the default
-//! scenario's inflation pressure, a coarse dam break, and the rigid tire on a `footprint`
-//! state file (as the structure stage hands it over), read back as the next stage would.
+//! scenario's inflation pressure, a coarse dam break, the rigid tire on a `footprint` state
+//! file (as the structure stage hands it over), and the deforming tire (`hydroplane tire`) on
+//! prony-fit's material and tire-static's footprint of the coarse PIARC, read back as the next
+//! stage would.
 
 use roadgrip_chain_tests::scratch;
 use roadgrip_hydro::cli::{run, Args, Command, DamBreakArgs, EmpiricalArgs, RigidTireArgs};
@@ -122,4 +124,73 @@ fn test_chain_hydro_rigid_tire_reads_a_footprint_state_file() {
     assert!((0.5 * 1000.0 * cl * area * liftoff * liftoff / load - 1.0).abs() < 1e-9);
     let csv = std::fs::read_to_string(out.join("lift.csv")).unwrap();
     assert!(csv.starts_with("speed_kmh,speed_m_s,lift_n,drag_n,contact_force_n,min_gap_m"));
+}
+
+#[test]
+fn test_chain_hydroplane_tire_couples_the_fe_footprint_through_state_files() {
+    use clap::Parser;
+    let dir = scratch("hydro-tire");
+    let mat_dir = dir.join("prony-fit");
+    roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &mat_dir).unwrap();
+    let material = mat_dir.join("material.ron");
+    let fp = roadgrip_chain_tests::coarse_piarc_footprint(&dir, &material, 4000.0);
+    let out = dir.join("hydroplane-tire");
+    // the command line as the tests outside the repo drive it, coarse and short
+    let tire = |rest: &[&str]| {
+        let fp = fp.join("footprint.ron");
+        let mut a = vec!["hydroplane", "tire", "--footprint", fp.to_str().unwrap()];
+        a.extend(["--material", material.to_str().unwrap()]);
+        a.extend(rest);
+        roadgrip_coupling::cli::Args::try_parse_from(a).unwrap()
+    };
+    let args = tire(&[
+        "--water-depth",
+        "7mm",
+        "--speeds",
+        "70km/h",
+        "--cell",
+        "8mm",
+        "--max-iterations",
+        "3",
+        "--quiet",
+        "--no-plots",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let summary = roadgrip_coupling::cli::run(&args).unwrap();
+    let doc = read_document::<Hydro>(&out.join("hydro.ron")).unwrap();
+    assert_eq!(doc.provenance.outcome, RunOutcome::Completed);
+    let h = doc.payload;
+    assert_eq!(h.coupled.len(), 1);
+    let p = &h.coupled[0];
+    // the water lifts the tire, the road carries the rest, the axle the whole wheel load
+    assert!(p.lift_n > 0.0 && p.contact_force_n > 0.0, "{p:?}");
+    assert!((p.axle_load_n - 4000.0).abs() < 0.01 * 4000.0, "{p:?}");
+    assert!(
+        (p.applied_lift_n + p.contact_force_n - 4000.0).abs() < 0.01 * 4000.0,
+        "{p:?}"
+    );
+    assert!(h.solver[0].mass_error_rel < 1e-9);
+    let table = std::fs::read_to_string(out.join("speeds.csv")).unwrap();
+    assert!(table.starts_with(
+        "speed_km_h,lift_n,contact_force_n,drag_n,fx_n,fy_n,wetted_fraction,omega_rad_s"
+    ));
+    for row in [
+        "hydroplaning_speed",
+        "nasa_speed",
+        "lift_coefficient",
+        "wall_time",
+        "mass_error",
+    ] {
+        assert!(summary.get(row).is_some(), "summary row {row}");
+    }
+    let nasa: f64 = summary.get("nasa_speed").unwrap().parse().unwrap();
+    assert!((nasa - 6.36 * 200f64.sqrt()).abs() < 1e-9);
+    // a slip ratio beyond the locked wheel's is refused before any work
+    let bad = dir.join("bad");
+    let locked = tire(&["--slip-ratio", "1.5", "--out", bad.to_str().unwrap()]);
+    let e = roadgrip_coupling::cli::run(&locked)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--slip-ratio"), "{e}");
 }

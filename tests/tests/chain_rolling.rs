@@ -7,7 +7,7 @@
 //! the braking state over an SMA patch through files, its state read by the dissipation stage.
 
 use roadgrip_chain::thermo_loop::{passes, warm_up, LoopInputs, LoopOptions};
-use roadgrip_chain::TireMesher;
+use roadgrip_chain_tests::coarse_piarc_footprint;
 use roadgrip_dissipation::{run as dissipate, Config as DissipationConfig};
 use roadgrip_rolling::stage::{run as roll, Config};
 use roadgrip_state::footprint::Footprint;
@@ -16,7 +16,6 @@ use roadgrip_state::material::Material;
 use roadgrip_state::operating::Operating;
 use roadgrip_state::rolling::{PointResult, Rolling};
 use roadgrip_state::{read_document, write_document, RunOutcome};
-use roadgrip_structure::cli::{run_with as press, Args, CaseArgs, RunArgs};
 use std::path::{Path, PathBuf};
 
 const LOAD_N: f64 = 4000.0;
@@ -28,7 +27,7 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     // the rubber of the embedded PIARC data
     let mat_dir = dir.join("prony-fit");
     roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &mat_dir).unwrap();
-    let fp_dir = coarse_footprint(&dir, &mat_dir.join("material.ron"));
+    let fp_dir = coarse_piarc_footprint(&dir, &mat_dir.join("material.ron"), LOAD_N);
     let footprint = read_document::<Footprint>(&fp_dir.join("footprint.ron"))
         .unwrap()
         .payload;
@@ -242,25 +241,6 @@ fn transient_over_sma(dir: &Path, rolling: &Path, mesh: &Path) {
     assert!(e.contains("a transient state"), "{e}");
 }
 
-/// The static footprint of the coarse PIARC tire with the rubber `material`, in
-/// `dir/tire-static`.
-fn coarse_footprint(dir: &Path, material: &Path) -> PathBuf {
-    let fp_dir = dir.join("tire-static");
-    let mut case = CaseArgs::for_tire(None, Some("piarc-165r15".into()), fp_dir.clone());
-    case.material = Some(material.to_path_buf());
-    case.segments = Some(24);
-    case.element_size = Some("16mm".into());
-    let args = Args {
-        command: None,
-        run: RunArgs {
-            case,
-            loads: format!("{LOAD_N}N"),
-        },
-    };
-    press(&args, Some(&TireMesher)).unwrap();
-    fp_dir
-}
-
 /// The tire-mesh stage's PIARC mesh (the thermal stage's section) in `dir/tire-mesh`.
 fn thermal_mesh(dir: &Path) -> PathBuf {
     let mesh_dir = dir.join("tire-mesh");
@@ -345,7 +325,7 @@ fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass()
     let material = dir.join("material.ron");
     write_document(&material, &doc).unwrap();
     let inputs = LoopInputs {
-        footprint: coarse_footprint(&dir, &material).join("footprint.ron"),
+        footprint: coarse_piarc_footprint(&dir, &material, LOAD_N).join("footprint.ron"),
         material,
         mesh: thermal_mesh(&dir),
         operating: Operating {

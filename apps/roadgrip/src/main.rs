@@ -42,8 +42,8 @@ enum Command {
         #[arg(long)]
         quiet: bool,
         /// Leave a stage out of the chain (repeatable), e.g. `--skip tire-static --skip
-        /// tire-roll --skip tire-roll-transient --skip dissipate` for a quick run; the run
-        /// record lists it as skipped.
+        /// tire-roll --skip tire-roll-transient --skip dissipate --skip hydroplane-tire` for a
+        /// quick run; the run record lists it as skipped.
         #[arg(long, value_name = "STAGE")]
         skip: Vec<String>,
     },
@@ -87,7 +87,7 @@ enum Command {
     /// Stage 5: axisymmetric heat transfer of the tire cross-section (tire-heat).
     TireHeat(Box<roadgrip_thermal::Args>),
     /// Stage 6: empirical hydroplaning speeds and the VOF water-film solver.
-    Hydroplane(roadgrip_hydro::cli::Args),
+    Hydroplane(roadgrip_coupling::cli::Args),
 }
 
 #[derive(clap::Args)]
@@ -245,7 +245,7 @@ fn main() -> ExitCode {
                 stage: "tire-heat".into(),
                 message: e.to_string(),
             }),
-        Command::Hydroplane(args) => roadgrip_hydro::cli::run(&args)
+        Command::Hydroplane(args) => roadgrip_coupling::cli::run(&args)
             .map(|s| print!("{}", s.to_screen()))
             .map_err(|e| ChainError::Stage {
                 stage: "hydroplane".into(),

@@ -33,6 +33,8 @@ fn test_run_stopped_by_two_sigterms_is_recorded_interrupted_with_no_temporary_fi
             "tire-roll-transient",
             "--skip",
             "dissipate",
+            "--skip",
+            "hydroplane-tire",
             "--out",
         ])
         .arg(&dir)

@@ -58,6 +58,12 @@ const NEEDS: &[(&str, &str, &str)] = &[
         "pave-surface/surface.ron",
     ),
     ("dissipate", "tire-roll", "tire-roll/rolling.ron"),
+    (
+        "hydroplane-tire",
+        "tire-static",
+        "tire-static/footprint.ron",
+    ),
+    ("hydroplane-tire", "prony-fit", "prony-fit/material.ron"),
     ("dissipate", "tire-mesh", "tire-mesh/tire_mesh.ron"),
 ];
 

@@ -280,6 +280,33 @@ pub const STAGES: &[Stage] = &[
         headline: &["nasa_rolling_speed", "nasa_locked_speed"],
         run: hydroplane,
     },
+    Stage {
+        name: "hydroplane-tire",
+        needs: &["tire-static", "prony-fit"],
+        uses: &[],
+        inputs: |_| {
+            Ok(vec![
+                ("water_depth_m", HYDRO_WATER_DEPTH_M.to_string()),
+                ("speeds_of_nasa", format!("{HYDRO_SPEEDS_OF_NASA:?}")),
+                ("cell_m", HYDRO_CELL_M.to_string()),
+            ])
+        },
+        writes: &[
+            "hydroplaning_speed",
+            "nasa_speed",
+            "lift_coefficient",
+            "mass_error",
+            "max_force_balance_error",
+        ],
+        headline: &[
+            "hydroplaning_speed",
+            "hydroplaning_speed_method",
+            "nasa_speed",
+            "lift_coefficient",
+            "wall_time",
+        ],
+        run: hydroplane_tire,
+    },
 ];
 
 /// Stages of the design that are not built yet; a run names them instead of pretending.
@@ -567,8 +594,7 @@ fn tire_roll_transient(call: &StageCall) -> StageResult {
     roadgrip_rolling::transient::run::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
-/// Stage 6: the empirical hydroplaning speeds at the scenario's inflation pressure (the
-/// water-film solver needs the structure stage's footprint, not in the chain yet).
+/// Stage 6: the empirical hydroplaning speeds at the scenario's inflation pressure.
 fn hydroplane(call: &StageCall) -> StageResult {
     let mut prov = ProvenanceBuilder::new("roadgrip: hydroplane", env!("CARGO_PKG_VERSION"));
     prov.parameter("inflation_pa", call.scenario.operating.inflation_pa);
@@ -582,4 +608,49 @@ fn hydroplane(call: &StageCall) -> StageResult {
         wambold_k: None,
     };
     roadgrip_hydro::cli::empirical_to_dir(&inputs, &call.dir, &prov).map_err(|e| e.to_string())
+}
+
+/// The deforming tire's water film in the chain: 7 mm of water (the issue's case), 4 mm cells,
+/// free rolling at two speeds below NASA's rolling-tire speed (where the coupled tire of this
+/// stage hydroplanes: docs/validation.md), at most four coupling passes each.
+const HYDRO_WATER_DEPTH_M: f64 = 0.007;
+const HYDRO_CELL_M: f64 = 0.004;
+const HYDRO_SPEEDS_OF_NASA: [f64; 2] = [0.75, 0.95];
+
+/// Stage 6, part II: the scenario's tire (its footprint) in the water film at its pressure and
+/// load, the hydroplaning speed next to NASA's (`hydroplane tire`).
+fn hydroplane_tire(call: &StageCall) -> StageResult {
+    let op = &call.scenario.operating;
+    let footprint = call
+        .upstream
+        .file("tire-static", FOOTPRINT)
+        .ok_or_else(|| {
+            "hydroplane-tire needs the footprint written by the tire-static stage, which has \
+             not run"
+                .to_string()
+        })?;
+    let material = call.upstream.file("prony-fit", MATERIAL).ok_or_else(|| {
+        "hydroplane-tire needs the rubber written by the prony-fit stage, which has not run"
+            .to_string()
+    })?;
+    let nasa = roadgrip_hydro::empirical::nasa_rolling_kmh(op.inflation_pa / 1e3) / 3.6;
+    let cfg = roadgrip_coupling::stage::Config {
+        footprint,
+        material,
+        water_depth: HYDRO_WATER_DEPTH_M,
+        speeds: HYDRO_SPEEDS_OF_NASA.iter().map(|f| f * nasa).collect(),
+        slip_ratio: 0.0,
+        slip_angle_deg: 0.0,
+        surface: None,
+        cell: HYDRO_CELL_M,
+        rubber: roadgrip_coupling::stage::Rubber::ContactTime,
+        coupling: roadgrip_coupling::scheme::Options {
+            max_iterations: 4,
+            tolerance: 0.03,
+            ..Default::default()
+        },
+        quiet: true,
+        plots: call.plots,
+    };
+    roadgrip_coupling::stage::run_to_dir(&cfg, &call.dir).map_err(|e| e.to_string())
 }

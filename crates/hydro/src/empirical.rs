@@ -160,6 +160,36 @@ pub struct Prediction {
     pub source: &'static str,
 }
 
+impl Prediction {
+    /// The prediction as the `hydro` state records it.
+    pub fn to_state(&self) -> roadgrip_state::hydro::EmpiricalSpeed {
+        roadgrip_state::hydro::EmpiricalSpeed {
+            model: self.name.to_string(),
+            speed_m_s: self.speed_m_s,
+            validity: self.validity.clone(),
+            source: self.source.to_string(),
+        }
+    }
+}
+
+/// The empirical speeds of a smooth tire (no tread depth, no texture given) at inflation
+/// `pressure_pa` over a film of `depth_m`: what a water-film simulation is set beside.
+pub fn smooth_tire_on_film(
+    pressure_pa: f64,
+    depth_m: f64,
+) -> Result<Vec<roadgrip_state::hydro::EmpiricalSpeed>, crate::Error> {
+    let inp = Inputs {
+        pressure_pa,
+        water_depth_m: Some(depth_m),
+        mtd_m: None,
+        tread_depth_m: Some(0.0),
+        footprint_aspect: None,
+        spin_down_pct: 10.0,
+        wambold_k: None,
+    };
+    Ok(evaluate(&inp)?.iter().map(Prediction::to_state).collect())
+}
+
 impl Inputs {
     /// Refuse physically impossible inputs, naming the option.
     pub fn validate(&self) -> Result<(), crate::Error> {

@@ -18,10 +18,11 @@
 //! zero over the contact patch. The open rim side (the two bead circles where the sidewalls
 //! end) is closed by capping each boundary loop with a disc ([`crate::cap`]).
 
-use crate::cap::cap_boundary_loops;
+use crate::cap::{cap_boundary_loops, Capped, NotClosable};
 use crate::tire_body::TireBody;
 use crate::Error;
 use roadgrip_state::footprint::Footprint;
+use roadgrip_state::trisurface::TriSurface;
 use roadgrip_state::{read_document, StateError};
 use std::path::Path;
 
@@ -38,6 +39,19 @@ pub fn read(path: &Path) -> Result<TireBody, Error> {
     let mut body = body_of(&doc.payload, &ctx)?;
     body.label = format!("FE footprint of {} ({})", doc.payload.tire, path.display());
     Ok(body)
+}
+
+/// The tire's outer surface `s` (axle frame) in the water frame: shifted up by `-road` (the
+/// road plane's z in the axle frame) and across by `-yc` (the tire's centre plane), the nodes
+/// below the road moved onto it, the rim side capped ([`cap_boundary_loops`]). The nodes keep
+/// their numbers; the caps' centre nodes follow them.
+pub fn place(s: &TriSurface, road: f64, yc: f64) -> Result<Capped, NotClosable> {
+    let mut placed = s.clone();
+    placed.velocities.clear();
+    for x in &mut placed.nodes {
+        *x = [x[0], x[1] - yc, (x[2] - road).max(0.0)];
+    }
+    cap_boundary_loops(&placed)
 }
 
 /// Check a footprint and place its outer surface in the water frame; `ctx` names the file.
@@ -96,13 +110,7 @@ pub fn body_of(fp: &Footprint, ctx: &str) -> Result<TireBody, Error> {
         .fold((f64::INFINITY, f64::NEG_INFINITY), |a, x| {
             (a.0.min(x[1]), a.1.max(x[1]))
         });
-    let yc = 0.5 * (ylo + yhi);
-    let mut placed = s.clone();
-    placed.velocities.clear();
-    for x in &mut placed.nodes {
-        *x = [x[0], x[1] - yc, (x[2] - road).max(0.0)];
-    }
-    let capped = cap_boundary_loops(&placed)
+    let capped = place(s, road, 0.5 * (ylo + yhi))
         .map_err(|e| bad(&format!("outer_surface.{}", e.field), e.problem))?;
     let volume = capped.surface.enclosed_volume();
     if volume.is_nan() || volume <= 0.0 {

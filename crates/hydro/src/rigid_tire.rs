@@ -19,7 +19,7 @@
 //! extrapolating lift = C_L q A to the load, not by a contact force that falls to zero.
 
 use crate::body::{pressure_load, rasterize, DEFAULT_SUB};
-use crate::empirical::{nasa_rolling_kmh, Inputs, KMH_M_S};
+use crate::empirical::{nasa_rolling_kmh, KMH_M_S};
 use crate::fluid::{BodyField, Fluid, Params};
 use crate::grid::{Grid, Side};
 use crate::runner;
@@ -145,7 +145,7 @@ pub struct SpeedRun {
 const COARSE_CELL: f64 = 4e-3;
 
 /// The half box of `body` over a film of `depth` in cells of `dx` (m).
-fn grid_for(body: &TireBody, depth: f64, dx: f64) -> Grid {
+pub fn grid_for(body: &TireBody, depth: f64, dx: f64) -> Grid {
     let hb = body.half_box(depth);
     let nx = ((hb.x.1 - hb.x.0) / dx).round() as usize;
     let ny = (hb.y / dx).round() as usize;
@@ -240,6 +240,21 @@ impl Placed {
 /// The flow at water speed `speed` (m/s) over a film of `depth` (m) around the placed tire,
 /// at rest relative to the pavement, with Courant number `cfl`.
 pub fn flow(placed: &Placed, depth: f64, speed: f64, cfl: f64) -> Result<Fluid, Error> {
+    flow_around(&placed.grid, placed.field_at(speed), depth, speed, cfl)
+}
+
+/// The flow at water speed `speed` (m/s) over a film of `depth` (m) on the half box `grid`
+/// around the body `field` (its velocities at that speed), with Courant number `cfl`: water
+/// enters at the front with the film's depth and the speed of the pavement, leaves at the back
+/// and the outer side, the centre plane y = 0 is a slip wall and the floor the pavement moving
+/// at -V.
+pub fn flow_around(
+    grid: &Grid,
+    field: BodyField,
+    depth: f64,
+    speed: f64,
+    cfl: f64,
+) -> Result<Fluid, Error> {
     let v = [-speed, 0.0, 0.0];
     let sides = [
         [
@@ -254,8 +269,8 @@ pub fn flow(placed: &Placed, depth: f64, speed: f64, cfl: f64) -> Result<Fluid, 
     ];
     let mut params = Params::water(10.0 * speed, sides);
     params.cfl = cfl;
-    let mut fluid = Fluid::new(placed.grid.clone(), params)?;
-    fluid.body = Some(placed.field_at(speed));
+    let mut fluid = Fluid::new(grid.clone(), params)?;
+    fluid.body = Some(field);
     fluid.fill_hydrostatic(|_| depth, 2);
     fluid.set_uniform_velocity(v);
     Ok(fluid)
@@ -487,34 +502,17 @@ pub fn run_to_dir(cfg: &Config, out: &Path, prov: &ProvenanceBuilder) -> Result<
         _ => "completed".to_string(),
     };
     s.text("status", &status, "-");
-    let empirical = Inputs {
-        pressure_pa,
-        water_depth_m: Some(cfg.water_depth),
-        mtd_m: None,
-        tread_depth_m: Some(0.0),
-        footprint_aspect: None,
-        spin_down_pct: 10.0,
-        wambold_k: None,
-    };
-    let emp = crate::empirical::evaluate(&empirical)?;
     let hydro = Hydro {
         inflation_pa: pressure_pa,
         water_depth_m: cfg.water_depth,
-        empirical: emp
-            .iter()
-            .map(|p| roadgrip_state::hydro::EmpiricalSpeed {
-                model: p.name.to_string(),
-                speed_m_s: p.speed_m_s,
-                validity: p.validity.clone(),
-                source: p.source.to_string(),
-            })
-            .collect(),
+        empirical: crate::empirical::smooth_tire_on_film(pressure_pa, cfg.water_depth)?,
         speeds: points,
         lift_coefficient: cl.is_finite().then_some(cl),
         hydroplaning_speed_m_s: liftoff.is_finite().then_some(liftoff),
         footprint_area_m2: Some(area),
         load_n: Some(load_n),
         solver: runs.iter().map(|r| r.record.clone()).collect(),
+        coupled: vec![],
     };
     let outcome = if status == "completed" {
         RunOutcome::Completed

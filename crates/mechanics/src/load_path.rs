@@ -6,6 +6,10 @@
 //! converge in `max_iterations` is retried with half the increment, down to `min_increment`;
 //! then the step fails with its residual history. Increments that converge in at most 6
 //! iterations let the next one grow by half.
+//!
+//! A step also moves a dead nodal load (the water's pressure forces of the hydro coupling),
+//! linearly from the field the last step ended with to the one [`Solver::set_external`] gave:
+//! f_ext(lambda) = (1 - lambda) f_from + lambda f_to, N per dof.
 
 use crate::assembly::{LoadAt, System};
 use crate::model::Model;
@@ -77,6 +81,14 @@ fn fmt_inv(ids: &[usize]) -> String {
     }
 }
 
+/// r -= f (f empty: nothing); returns |f|, the load's share of the force scale, N.
+fn subtract(r: &mut [f64], f: &[f64]) -> f64 {
+    for (ri, fi) in r.iter_mut().zip(f) {
+        *ri -= fi;
+    }
+    f.iter().map(|v| v * v).sum::<f64>().sqrt()
+}
+
 /// The static solver with its state (displacements and loads reached so far).
 pub struct Solver<'m> {
     pub system: System<'m>,
@@ -88,6 +100,8 @@ pub struct Solver<'m> {
     pub road: Option<RoadControl>,
     /// Energy dissipated by friction over the accepted increments, J.
     pub friction_dissipation_j: f64,
+    /// Dead nodal load at the start and at the end of the next step, N per dof (empty: none).
+    external: [Vec<f64>; 2],
 }
 
 /// One increment of the load path as a [`Problem`]: the loads and prescribed dofs at its
@@ -98,6 +112,8 @@ struct Increment<'s, 'm> {
     fixed: Vec<(usize, f64)>,
     /// The road's vertical dof under load control.
     force_controlled: Option<usize>,
+    /// The dead nodal load at this load factor, N per dof (empty: none).
+    external: Vec<f64>,
     dissipated_j: f64,
 }
 
@@ -109,7 +125,8 @@ impl Problem for Increment<'_, '_> {
         r: &mut [f64],
         k: Option<&mut CscMatrix>,
     ) -> Result<f64, Vec<usize>> {
-        self.system.assemble(u, &self.load, kind, r, k)
+        let scale = self.system.assemble(u, &self.load, kind, r, k)?;
+        Ok(scale + subtract(r, &self.external))
     }
 
     fn prescribed(&self) -> &[(usize, f64)] {
@@ -151,7 +168,35 @@ impl<'m> Solver<'m> {
             fixed_scale: 0.0,
             road: None,
             friction_dissipation_j: 0.0,
+            external: [vec![], vec![]],
         })
+    }
+
+    /// The dead nodal load the next step ends with (N per dof, `n_dofs` long; the road node's
+    /// entries are ignored): the step moves it linearly from the one the last step ended with.
+    pub fn set_external(&mut self, mut f: Vec<f64>) {
+        assert_eq!(f.len(), self.u.len(), "one external force per dof");
+        if let Some(r) = self.model().road_node() {
+            f[3 * r..3 * r + 3].fill(0.0);
+        }
+        if self.external[1].is_empty() {
+            self.external[1] = vec![0.0; f.len()];
+        }
+        self.external[0] = std::mem::replace(&mut self.external[1], f);
+    }
+
+    /// The dead nodal load reached (N per dof; empty when there is none).
+    pub fn external(&self) -> &[f64] {
+        &self.external[1]
+    }
+
+    /// The dead nodal load at load factor `lambda` of the next step.
+    fn external_at(&self, lambda: f64) -> Vec<f64> {
+        let [from, to] = &self.external;
+        from.iter()
+            .zip(to)
+            .map(|(a, b)| a + lambda * (b - a))
+            .collect()
     }
 
     fn model(&self) -> &'m Model {
@@ -193,7 +238,24 @@ impl<'m> Solver<'m> {
         let _ = self
             .system
             .assemble(&self.u, &load, TangentKind::Symmetric, &mut r, None);
+        subtract(&mut r, &self.external[1]);
         r
+    }
+
+    /// The upward force the prescribed dofs (the rim, held at the axle) take from the tire,
+    /// N: the wheel load as the axle carries it (the sum of the vertical reactions).
+    pub fn axle_reaction_z(&self) -> f64 {
+        let r = self.residual();
+        let road = self.model().road_node().map(|n| 3 * n + 2);
+        let mut seen = vec![false; r.len()];
+        self.model()
+            .fixed
+            .iter()
+            .filter(|&&(d, _)| {
+                d % 3 == 2 && Some(d) != road && !std::mem::replace(&mut seen[d], true)
+            })
+            .map(|&(d, _)| -r[d])
+            .sum()
     }
 
     /// Prescribed dofs and their values at load factor `lambda` of a step from `start`.
@@ -292,6 +354,7 @@ impl<'m> Solver<'m> {
         self.pressure = target.pressure;
         self.fixed_scale = target.fixed_scale;
         self.road = target.road;
+        self.external[0] = self.external[1].clone();
         Ok(report)
     }
 
@@ -308,11 +371,13 @@ impl<'m> Solver<'m> {
             (Some(r), Some(RoadControl::Force(_))) => Some(3 * r + 2),
             _ => None,
         };
+        let external = self.external_at(lambda);
         let mut problem = Increment {
             system: &mut self.system,
             load: Self::load_at(start, target, lambda),
             fixed,
             force_controlled,
+            external,
             dissipated_j: 0.0,
         };
         let res = self.newton.solve(&mut problem, &mut self.u);

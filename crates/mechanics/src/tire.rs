@@ -6,6 +6,7 @@
 use crate::model::{tributary_areas, Contact, Face, FibreReference, Membrane, Model, Solid};
 use crate::road::Road;
 use roadgrip_fem::solid::{FibreLayer, NeoHooke};
+use roadgrip_state::footprint::Footprint;
 use roadgrip_state::tire_mesh::{sets, Cell3d, TireMesh};
 use roadgrip_state::StateError;
 use std::collections::{HashMap, HashSet};
@@ -94,6 +95,24 @@ pub fn boundary_faces(solids: &[Solid]) -> Vec<Face> {
 }
 
 impl TireModel {
+    /// The model of `mesh` (file `context`) as the static footprint `fp` built it: its rubber
+    /// (the footprint's shear and bulk moduli), its cords' moduli and its contact penalty.
+    pub fn from_footprint(
+        fp: &Footprint,
+        mesh: &TireMesh,
+        context: &str,
+    ) -> Result<Self, StateError> {
+        let rubber = NeoHooke {
+            g: fp.rubber_shear_modulus_pa,
+            k: fp.rubber_bulk_modulus_pa,
+        };
+        let mut mats = TireMaterials::from_mesh(mesh, rubber);
+        mats.rebar_youngs_pa = fp.rebar_youngs_pa.clone();
+        mats.penalty_pa_m = fp.contact_penalty_pa_m;
+        mats.contact_smoothing_m = fp.contact_smoothing_m;
+        Self::build(mesh, &mats, context)
+    }
+
     /// Build the model of `mesh` (which must carry a 3D mesh); `context` names the file.
     pub fn build(mesh: &TireMesh, mats: &TireMaterials, context: &str) -> Result<Self, StateError> {
         let m3 = mesh.mesh3d.as_ref().ok_or_else(|| {

@@ -11,7 +11,7 @@ use crate::newton_krylov::{self, Report};
 use crate::problem::{Rolling, Rubber};
 use crate::steady::{figures, free_rolling, move_point, roll_up, PointFigures, Solver};
 use roadgrip_fem::material::{NeoHooke, Viscoelastic};
-use roadgrip_mechanics::tire::{TireMaterials, TireModel};
+use roadgrip_mechanics::tire::TireModel;
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -273,28 +273,6 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
     })
 }
 
-/// The tire model of `mesh` (file `mesh_path`) as the static footprint `fp` built it: its rubber
-/// (the footprint's shear and bulk moduli), its cords' moduli and its contact penalty.
-pub fn footprint_model(
-    fp: &Footprint,
-    mesh: &TireMesh,
-    mesh_path: &Path,
-) -> Result<TireModel, Error> {
-    let rubber = NeoHooke {
-        g: fp.rubber_shear_modulus_pa,
-        k: fp.rubber_bulk_modulus_pa,
-    };
-    let mut mats = TireMaterials::from_mesh(mesh, rubber);
-    mats.rebar_youngs_pa = fp.rebar_youngs_pa.clone();
-    mats.penalty_pa_m = fp.contact_penalty_pa_m;
-    mats.contact_smoothing_m = fp.contact_smoothing_m;
-    Ok(TireModel::build(
-        mesh,
-        &mats,
-        &mesh_path.display().to_string(),
-    )?)
-}
-
 /// The temperature of each 3D element of `mesh` (file `mesh_path`) from one per section cell.
 fn per_element(cells: &[f64], mesh: &TireMesh, mesh_path: &Path) -> Result<Vec<f64>, Error> {
     let section = crate::section::section_cells(mesh)
@@ -422,7 +400,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     // two runs into one directory would mix their files
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-roll steady")?;
     let fp = &inp.footprint;
-    let tm = footprint_model(fp, &inp.mesh, &inp.mesh_path)?;
+    let tm = TireModel::from_footprint(fp, &inp.mesh, &inp.mesh_path.display().to_string())?;
     let t_mean =
         inp.element_temperature_c.iter().sum::<f64>() / inp.element_temperature_c.len() as f64;
     let law = Viscoelastic::from_material(&inp.material, t_mean)

@@ -36,6 +36,47 @@ pub struct SpeedPoint {
     pub min_gap_m: f64,
 }
 
+/// One water speed of the deforming tire in the water film (`hydroplane tire`): the converged
+/// (or last) iterate of the coupling between the water solver and the FE tire.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CoupledPoint {
+    /// Water (and pavement) speed relative to the axle, m/s.
+    pub speed_m_s: f64,
+    /// Wheel spin, rad/s ((1 - slip ratio) x speed / axle height).
+    pub omega_rad_s: f64,
+    pub slip_ratio: f64,
+    /// Shear modulus of the tire's rubber at this speed, Pa.
+    pub rubber_shear_modulus_pa: f64,
+    /// Vertical water force on the tire from the water solver on the last shape, N.
+    pub lift_n: f64,
+    /// The vertical water force the structure carried in its last solve, N.
+    pub applied_lift_n: f64,
+    /// Water force on the tire along the water flow (-x), N.
+    pub drag_n: f64,
+    /// Longitudinal and lateral force on the tire (x forward, y along the axle), N.
+    pub fx_n: f64,
+    pub fy_n: f64,
+    /// What the pavement carries in the structure's solve, N.
+    pub contact_force_n: f64,
+    /// The vertical force the axle takes from the tire in the structure's solve, N: equal to
+    /// the wheel load when the force balance holds.
+    pub axle_load_n: f64,
+    /// Area of the tread nodes still pressed on the pavement, m^2.
+    pub contact_area_m2: f64,
+    /// Share of the dry contact area the water has taken (1 - contact area / dry area).
+    pub wetted_fraction: f64,
+    /// Lowest point of the tread above the pavement, m (0 in contact).
+    pub min_gap_m: f64,
+    /// Coupling iterations, and whether the lift settled within the tolerance.
+    pub iterations: usize,
+    pub converged: bool,
+    /// |lift - applied lift| / wheel load at the last iterate.
+    pub lift_residual: f64,
+    /// The water carries the whole wheel load (the contact force reached its floor).
+    pub hydroplaned: bool,
+}
+
 /// How a solver run ended and its conservation checks.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -76,11 +117,15 @@ pub struct Hydro {
     /// Wheel load, N.
     pub load_n: Option<f64>,
     pub solver: Vec<SolverRecord>,
+    /// The deforming tire's speed points (`hydroplane tire`; empty otherwise).
+    #[serde(default)]
+    pub coupled: Vec<CoupledPoint>,
 }
 
 impl StateKind for Hydro {
     const SCHEMA: &'static str = "roadgrip.hydro";
-    const VERSION: u32 = 1;
+    /// 2: the coupled speed points of the deforming tire.
+    const VERSION: u32 = 2;
     fn check(&self, context: &str) -> Result<(), StateError> {
         self.validate(context)
     }
@@ -155,6 +200,7 @@ mod tests {
                 cell_updates_per_s: 1e7,
                 status: "completed".into(),
             }],
+            coupled: vec![],
         }
     }
 

@@ -51,29 +51,43 @@ pub fn footprint_table(points: &[LoadPoint]) -> Table {
     t
 }
 
-/// The deformed outer surface (tread and sidewalls) as outward triangles, compactly numbered.
-pub fn outer_surface(tm: &TireModel, u: &[f64]) -> TriSurface {
+/// The outer surface (tread and sidewalls) as outward triangles on compactly numbered nodes:
+/// the mesh node of each surface node, and the triangles in surface numbers.
+pub fn outer_surface_ids(tm: &TireModel) -> (Vec<u32>, Vec<[u32; 3]>) {
     let mut map: HashMap<u32, u32> = HashMap::new();
-    let mut nodes = Vec::new();
+    let mut ids = Vec::new();
     let mut triangles = Vec::new();
-    let mut id = |n: u32, nodes: &mut Vec<[f64; 3]>| {
+    let mut id = |n: u32, ids: &mut Vec<u32>| {
         *map.entry(n).or_insert_with(|| {
-            let p = tm.model.nodes[n as usize];
-            let i = 3 * n as usize;
-            nodes.push([p[0] + u[i], p[1] + u[i + 1], p[2] + u[i + 2]]);
-            (nodes.len() - 1) as u32
+            ids.push(n);
+            (ids.len() - 1) as u32
         })
     };
     for f in &tm.outer_faces {
         match f {
             Face::Quad(q) => {
-                let q = q.map(|n| id(n, &mut nodes));
+                let q = q.map(|n| id(n, &mut ids));
                 triangles.push([q[0], q[1], q[2]]);
                 triangles.push([q[0], q[2], q[3]]);
             }
-            Face::Tri(t) => triangles.push(t.map(|n| id(n, &mut nodes))),
+            Face::Tri(t) => triangles.push(t.map(|n| id(n, &mut ids))),
         }
     }
+    (ids, triangles)
+}
+
+/// The deformed outer surface (tread and sidewalls) as outward triangles, compactly numbered
+/// ([`outer_surface_ids`]).
+pub fn outer_surface(tm: &TireModel, u: &[f64]) -> TriSurface {
+    let (ids, triangles) = outer_surface_ids(tm);
+    let nodes = ids
+        .iter()
+        .map(|&n| {
+            let p = tm.model.nodes[n as usize];
+            let i = 3 * n as usize;
+            [p[0] + u[i], p[1] + u[i + 1], p[2] + u[i + 2]]
+        })
+        .collect();
     TriSurface {
         nodes,
         velocities: vec![],

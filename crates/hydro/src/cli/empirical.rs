@@ -7,7 +7,7 @@ use crate::empirical::{self, Inputs, KMH_M_S};
 use crate::Error;
 use roadgrip_plot::{Chart, Series};
 use roadgrip_state::atomic::create_dir;
-use roadgrip_state::hydro::{EmpiricalSpeed, Hydro};
+use roadgrip_state::hydro::Hydro;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::table::Table;
@@ -110,15 +110,7 @@ pub fn empirical_to_dir(
     let hydro = Hydro {
         inflation_pa: inp.pressure_pa,
         water_depth_m: inp.water_depth_m.unwrap_or(0.0),
-        empirical: preds
-            .iter()
-            .map(|p| EmpiricalSpeed {
-                model: p.name.to_string(),
-                speed_m_s: p.speed_m_s,
-                validity: p.validity.clone(),
-                source: p.source.to_string(),
-            })
-            .collect(),
+        empirical: preds.iter().map(|p| p.to_state()).collect(),
         ..Hydro::default()
     };
     write_state(out, hydro, prov, RunOutcome::Completed)?;

@@ -45,14 +45,19 @@ pub enum Command {
 
 /// Run the subcommand; returns its headline results (also written to `DIR/summary.csv`).
 pub fn run(args: &Args) -> Result<Summary, Error> {
-    let (out, program) = match &args.command {
+    run_command(&args.command)
+}
+
+/// Run one subcommand (also the dispatch of a command line that adds subcommands to these).
+pub fn run_command(command: &Command) -> Result<Summary, Error> {
+    let (out, program) = match command {
         Command::Empirical(a) => (&a.out, "hydroplane empirical"),
         Command::Dambreak(a) => (&a.out, "hydroplane dambreak"),
         Command::StillWater(a) => (&a.out, "hydroplane still-water"),
         Command::RigidTire(a) => (&a.out, "hydroplane rigid-tire"),
     };
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, program)?;
-    match &args.command {
+    match command {
         Command::Empirical(a) => empirical::run_empirical(a),
         Command::Dambreak(a) => dambreak::run_dambreak(a),
         Command::StillWater(a) => still_water::run_still_water(a),

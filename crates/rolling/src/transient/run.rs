@@ -175,7 +175,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let alpha = cfg.slip_angle_deg.to_radians();
     let omega = (1.0 - cfg.slip_ratio) * speed / r_e;
     // the model as the steady run built it
-    let tm = crate::stage::footprint_model(fp, &inp.mesh, &inp.mesh_path)?;
+    let tm = TireModel::from_footprint(fp, &inp.mesh, &inp.mesh_path.display().to_string())?;
     let m = &tm.model;
     let rings = Streamlines::new(&m.nodes, m.solids.iter().map(|s| s.nodes()))
         .map_err(|e| Error::Model(e.to_string()))?;
