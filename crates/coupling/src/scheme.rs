@@ -35,7 +35,7 @@ use roadgrip_hydro::runner;
 use roadgrip_state::hydro::SolverRecord;
 use roadgrip_state::trisurface::TriSurface;
 
-/// A deforming body in the water: the FE tire, or a plate in the tests.
+/// A deforming body in the water (the FE tire; a rigid body in the limit).
 pub trait Structure {
     /// The wetted surface: closed, outward triangles in the water frame with the node
     /// velocities; the same nodes and triangles at every call.

@@ -11,8 +11,10 @@
 //!
 //! Hydroplaning speed (thesis 7.2.2): where the contact force W - L(V) falls to zero,
 //! interpolated linearly in V^2 (lift grows as V^2) between the last speed with contact and
-//! the first without; without a bracket, extrapolated by the least-squares L = a V^2 of the
-//! speeds run (and the summary says so).
+//! the first without; without a bracket, extrapolated linearly in V^2 from the two highest
+//! speeds (the coupled lift grows faster than V^2 as the tire gives way, so a fitted
+//! L = a V^2 would place it too high), or by L = a V^2 from a single speed; the summary
+//! says which.
 
 use crate::error::Error;
 use crate::output;
@@ -219,14 +221,27 @@ pub fn hydroplaning_speed(points: &[CoupledPoint], load: f64) -> (Option<f64>, &
             let t = ca / (ca - cb);
             (Some((va2 + t * (vb2 - va2)).sqrt()), "interpolated")
         }
+        None if p.len() >= 2 => {
+            // the lift grows faster than V^2 as the tire gives way: follow the last two speeds
+            let (a, b) = (p[p.len() - 2], p[p.len() - 1]);
+            let (va2, vb2) = (a.speed_m_s.powi(2), b.speed_m_s.powi(2));
+            let slope = (c(b) - c(a)) / (vb2 - va2);
+            if slope < 0.0 {
+                (
+                    Some((vb2 - c(b) / slope).sqrt()),
+                    "extrapolated linearly in V^2 from the two highest speeds",
+                )
+            } else {
+                (None, "the contact force does not fall with speed")
+            }
+        }
         None => {
-            let (num, den) = p.iter().fold((0.0, 0.0), |s, q| {
-                let v2 = q.speed_m_s.powi(2);
-                (s.0 + v2 * q.lift_n, s.1 + v2 * v2)
-            });
-            let a = num / den;
-            if a > 0.0 {
-                (Some((load / a).sqrt()), "extrapolated by lift = a V^2")
+            let q = p[0];
+            if q.lift_n > 0.0 {
+                (
+                    Some(q.speed_m_s * (load / q.lift_n).sqrt()),
+                    "extrapolated by lift = a V^2 from one speed",
+                )
             } else {
                 (None, "no lift")
             }
@@ -342,9 +357,14 @@ mod tests {
 
     #[test]
     fn test_hydroplaning_speed_beyond_the_speeds_is_extrapolated_and_says_so() {
+        // contact 4000 - lift falls linearly in V^2: 3000 at 10 m/s, 1750 at 15 m/s, so it
+        // vanishes at V^2 = 225 + 1750 / 10 = 400
         let pts = [point(10.0, 1000.0, false), point(15.0, 2250.0, false)];
         let (v, how) = hydroplaning_speed(&pts, 4000.0);
-        assert!(how.starts_with("extrapolated"));
+        assert!(how.starts_with("extrapolated linearly"), "{how}");
+        assert!((v.unwrap() - 20.0).abs() < 1e-9);
+        let (v, how) = hydroplaning_speed(&pts[..1], 4000.0);
+        assert!(how.ends_with("one speed"), "{how}");
         assert!((v.unwrap() - 20.0).abs() < 1e-9);
         let (v, how) = hydroplaning_speed(&[point(30.0, 5000.0, true)], 4000.0);
         assert_eq!((v, how), (Some(30.0), "at or below the lowest speed run"));
