@@ -44,7 +44,8 @@ pub struct TireArgs {
     /// Footprint state of tire-static (footprint.ron; its tire mesh beside it).
     #[arg(long)]
     pub footprint: PathBuf,
-    /// Material state of prony-fit (material.ron): the rubber's relaxation modulus.
+    /// Material state of prony-fit (material.ron): the rubber's relaxation modulus at the
+    /// contact time (with `--rubber footprint` it is read, checked and recorded, not used).
     #[arg(long)]
     pub material: PathBuf,
     #[arg(long, default_value = "7mm")]

@@ -12,7 +12,7 @@ use roadgrip_hydro::empirical::{nasa_locked_kmh, nasa_rolling_kmh};
 use roadgrip_hydro::fluid::Fluid;
 use roadgrip_hydro::rigid_tire::fit_lift;
 use roadgrip_plot::{Chart, FieldImage, Series};
-use roadgrip_state::hydro::{Hydro, SpeedPoint};
+use roadgrip_state::hydro::{CoupledPoint, Hydro, SpeedPoint};
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::table::Table;
@@ -147,18 +147,43 @@ fn status(failure: Option<&Error>) -> String {
     }
 }
 
+/// The run's headline results, found once for the summary and the state.
+pub struct Headline {
+    /// Hydroplaning speed, m/s, and how it was found ([`hydroplaning_speed`]).
+    pub speed_m_s: Option<f64>,
+    pub method: &'static str,
+    /// C_L = 2 L / (rho V^2 A) fitted over the speeds, A the footprint's area.
+    pub lift_coefficient: Option<f64>,
+}
+
+impl Headline {
+    pub fn of(inp: &Inputs, runs: &[PointRun]) -> Self {
+        let fp = &inp.footprint;
+        let points: Vec<_> = runs.iter().map(|r| r.point.clone()).collect();
+        let (speed_m_s, method) = hydroplaning_speed(&points, fp.result.load_n);
+        let lifts: Vec<SpeedPoint> = points.iter().map(speed_point).collect();
+        let lift_coefficient = (!lifts.is_empty())
+            .then(|| fit_lift(&lifts, fp.result.area_m2).0)
+            .filter(|c| c.is_finite());
+        Headline {
+            speed_m_s,
+            method,
+            lift_coefficient,
+        }
+    }
+}
+
 /// The summary rows.
-pub fn summary(cfg: &Config, inp: &Inputs, runs: &[PointRun], failure: Option<&Error>) -> Summary {
+pub fn summary(
+    cfg: &Config,
+    inp: &Inputs,
+    runs: &[PointRun],
+    head: &Headline,
+    failure: Option<&Error>,
+) -> Summary {
     let fp = &inp.footprint;
     let load = fp.result.load_n;
     let points: Vec<_> = runs.iter().map(|r| r.point.clone()).collect();
-    let (vh, method) = hydroplaning_speed(&points, load);
-    let lifts: Vec<SpeedPoint> = points.iter().map(speed_point).collect();
-    let cl = if lifts.is_empty() {
-        f64::NAN
-    } else {
-        fit_lift(&lifts, fp.result.area_m2).0
-    };
     let balance = points
         .iter()
         .map(|p| (p.axle_load_n - load).abs() / load)
@@ -166,12 +191,16 @@ pub fn summary(cfg: &Config, inp: &Inputs, runs: &[PointRun], failure: Option<&E
     let mut s = Summary::new();
     s.num(
         "hydroplaning_speed",
-        vh.map_or(f64::NAN, |v| v * 3.6),
+        head.speed_m_s.map_or(f64::NAN, |v| v * 3.6),
         "km/h",
     )
-    .text("hydroplaning_speed_method", method, "-")
+    .text("hydroplaning_speed_method", head.method, "-")
     .num("nasa_speed", nasa_kmh(cfg, inp), "km/h")
-    .num("lift_coefficient", cl, "-")
+    .num(
+        "lift_coefficient",
+        head.lift_coefficient.unwrap_or(f64::NAN),
+        "-",
+    )
     .num("wall_time", runs.iter().map(|r| r.wall_s).sum::<f64>(), "s")
     .num(
         "mass_error",
@@ -204,7 +233,7 @@ pub fn summary(cfg: &Config, inp: &Inputs, runs: &[PointRun], failure: Option<&E
     s
 }
 
-fn speed_point(p: &roadgrip_state::hydro::CoupledPoint) -> SpeedPoint {
+fn speed_point(p: &CoupledPoint) -> SpeedPoint {
     SpeedPoint {
         speed_m_s: p.speed_m_s,
         lift_n: p.lift_n,
@@ -219,6 +248,7 @@ pub fn write_run(
     cfg: &Config,
     inp: &Inputs,
     runs: &[PointRun],
+    head: &Headline,
     failure: Option<&Error>,
     out: &Path,
     prov: ProvenanceBuilder,
@@ -297,13 +327,18 @@ pub fn write_run(
     }
     passes.write(&out.join("passes.csv"))?;
     let points: Vec<_> = runs.iter().map(|r| r.point.clone()).collect();
-    let (vh, _) = hydroplaning_speed(&points, load);
     let nasa = nasa_kmh(cfg, inp);
     if cfg.plots && !points.is_empty() {
         let vmax = points
             .iter()
             .map(|p| p.speed_m_s * 3.6)
             .fold(nasa, f64::max);
+        let series = |name: &str, f: fn(&CoupledPoint) -> f64| {
+            Series::points(
+                name,
+                points.iter().map(|p| (p.speed_m_s * 3.6, f(p))).collect(),
+            )
+        };
         let mut chart = Chart::new(
             &format!(
                 "{} at {:.0} kPa, {:.0} N, {:.1} mm of water",
@@ -315,30 +350,12 @@ pub fn write_run(
             "speed (km/h)",
             "force (N)",
         )
-        .with(Series::points(
-            "water lift",
-            points
-                .iter()
-                .map(|p| (p.speed_m_s * 3.6, p.lift_n))
-                .collect(),
-        ))
-        .with(Series::points(
-            "road contact force",
-            points
-                .iter()
-                .map(|p| (p.speed_m_s * 3.6, p.contact_force_n))
-                .collect(),
-        ))
-        .with(Series::points(
-            "water drag",
-            points
-                .iter()
-                .map(|p| (p.speed_m_s * 3.6, p.drag_n))
-                .collect(),
-        ))
+        .with(series("water lift", |p| p.lift_n))
+        .with(series("road contact force", |p| p.contact_force_n))
+        .with(series("water drag", |p| p.drag_n))
         .with(Series::line("wheel load", vec![(0.0, load), (vmax, load)]))
         .with(Series::line("NASA", vec![(nasa, 0.0), (nasa, load)]));
-        if let Some(v) = vh {
+        if let Some(v) = head.speed_m_s {
             chart = chart.with(Series::line(
                 "hydroplaning (this run)",
                 vec![(v * 3.6, 0.0), (v * 3.6, load)],
@@ -346,8 +363,6 @@ pub fn write_run(
         }
         chart.write(&out.join("forces"))?;
     }
-    let lifts: Vec<SpeedPoint> = points.iter().map(speed_point).collect();
-    let cl = (!lifts.is_empty()).then(|| fit_lift(&lifts, fp.result.area_m2).0);
     let hydro = Hydro {
         inflation_pa: fp.inflation_pa,
         water_depth_m: cfg.water_depth,
@@ -355,9 +370,9 @@ pub fn write_run(
             fp.inflation_pa,
             cfg.water_depth,
         )?,
-        speeds: lifts,
-        lift_coefficient: cl.filter(|c| c.is_finite()),
-        hydroplaning_speed_m_s: vh,
+        speeds: points.iter().map(speed_point).collect(),
+        lift_coefficient: head.lift_coefficient,
+        hydroplaning_speed_m_s: head.speed_m_s,
         footprint_area_m2: Some(fp.result.area_m2),
         load_n: Some(load),
         solver: runs.iter().map(|r| r.outcome.record.clone()).collect(),

@@ -71,6 +71,10 @@ pub struct Options {
     pub relaxation: Relaxation,
     /// A residual this many times the first one (after the third pass) is divergence.
     pub divergence: f64,
+    /// A computed force larger than this many times the force scale is not a water force (a
+    /// spike of the water solver that its CFL and mass checks let through: 30.7 kN of lift on
+    /// the 4.8 kN ASTM E524 once): the run stops as unstable.
+    pub implausible: f64,
     /// Largest change of the applied lift from one pass to the next, as a fraction of the
     /// force scale: the body's shape jumps between passes, and a large jump (the tire rising
     /// off the road by a good part of its deflection) releases the water held under it at
@@ -93,6 +97,7 @@ impl Default for Options {
                 max: 2.5,
             },
             divergence: 10.0,
+            implausible: 3.0,
             max_step: 0.25,
             progress: false,
         }
@@ -192,6 +197,18 @@ pub fn couple(
         mass = mass.max(rec.mass_error_rel);
         let computed: Vec<f64> = sum.iter().map(|s| s / count.max(1) as f64).collect();
         let (lift, held) = (body.resultant(&computed)[2], body.resultant(&applied)[2]);
+        if lift.abs() > opts.implausible * scale {
+            return Err(Error::Unstable {
+                case: case.into(),
+                iteration: k + 1,
+                message: format!(
+                    "the water solver returned a lift of {lift:.0} N, over {} times the force \
+                     scale of {scale:.0} N: not a water force on this body",
+                    opts.implausible
+                ),
+                residuals: passes.iter().map(|p| p.residual).collect(),
+            });
+        }
         let residual = (lift - held).abs() / scale;
         let mut pass = Pass {
             lift_n: lift,

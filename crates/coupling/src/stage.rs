@@ -306,8 +306,9 @@ pub fn run_to_dir(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             }
         }
     }
-    output::write_run(cfg, &inp, &runs, failure.as_ref(), out, prov)?;
-    let summary = output::summary(cfg, &inp, &runs, failure.as_ref());
+    let head = output::Headline::of(&inp, &runs);
+    output::write_run(cfg, &inp, &runs, &head, failure.as_ref(), out, prov)?;
+    let summary = output::summary(cfg, &inp, &runs, &head, failure.as_ref());
     summary.write(&out.join("summary.csv"))?;
     match failure {
         Some(e) => Err(e),

@@ -20,7 +20,7 @@ use crate::error::Error;
 use crate::scheme::Structure;
 use crate::wetted::Wetted;
 use roadgrip_hydro::tire_body::TireBody;
-use roadgrip_mechanics::load_path::{RoadControl, SolveError, Solver, Target};
+use roadgrip_mechanics::load_path::{RoadControl, Solver, Target};
 use roadgrip_mechanics::newton::Options;
 use roadgrip_mechanics::patch::{measure, Patch};
 use roadgrip_mechanics::tire::TireModel;
@@ -59,10 +59,6 @@ pub struct Figures {
     pub axle_height_m: f64,
     /// Lowest tread point above the pavement (0 in contact), m.
     pub min_gap_m: f64,
-}
-
-fn solve_error(e: SolveError) -> String {
-    e.to_string()
 }
 
 impl<'m> TireStructure<'m> {
@@ -128,7 +124,7 @@ impl<'m> TireStructure<'m> {
                 },
             )
             .map(|_| ())
-            .map_err(solve_error)
+            .map_err(|e| e.to_string())
     }
 
     /// The road plane's height in the axle frame, m.
