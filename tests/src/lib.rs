@@ -12,18 +12,9 @@ pub fn scratch(name: &str) -> PathBuf {
 
 /// The tire-mesh stage on the PIARC 165R15 preset (its default density) into `out`.
 pub fn piarc_mesh(out: PathBuf) {
-    let args = roadgrip_tiremesh::cli::Args {
-        command: None,
-        spec: None,
-        preset: Some("piarc-165r15".into()),
-        groove_depth: None,
-        segments: None,
-        contact_arc: None,
-        material: None,
-        inflation: None,
-        out: Some(out),
-    };
-    roadgrip_tiremesh::cli::run(&args).expect("tire-mesh on the PIARC preset");
+    use roadgrip_tiremesh::stage::{run, Config, Source};
+    run(&Config::new(Source::Preset("piarc-165r15".into())), &out)
+        .expect("tire-mesh on the PIARC preset");
 }
 
 /// The static footprint of the coarse PIARC 165R15 (24 segments, 16 mm section elements: about

@@ -29,6 +29,29 @@ fn write_mesh(run: &std::path::Path) -> PathBuf {
     path
 }
 
+/// The thermal stage as `roadgrip run` calls it without a dissipation stage: the chain's
+/// configuration for `op` on the tire-mesh stage's file in `run`, with the prescribed
+/// rolling-loss sources C_rr F_z V split over the regions; returns the summary.
+fn chain_heat(
+    run: &std::path::Path,
+    op: &Operating,
+) -> Result<roadgrip_state::summary::Summary, roadgrip_thermal::Error> {
+    let mesh_path = run.join("tire-mesh").join("tire_mesh.ron");
+    let mesh = read_document::<roadgrip_state::tire_mesh::TireMesh>(&mesh_path)?.payload;
+    let volumes = roadgrip_thermal::model::cell_volumes(&mesh)?;
+    let power =
+        roadgrip_thermal::sources::ROLLING_RESISTANCE_COEFFICIENT * op.load_n * op.speed_m_s;
+    let rates = roadgrip_thermal::sources::rolling_loss_rates(&mesh, &volumes, power);
+    let cfg = roadgrip_chain::stages::thermal_config(
+        op,
+        mesh_path,
+        roadgrip_thermal::Sources::Regions(rates),
+        None,
+        false,
+    );
+    roadgrip_thermal::stage::run(&cfg, &run.join("tire-heat"))
+}
+
 #[test]
 fn test_chain_thermal_steady_and_transient_from_files() {
     let run = dir("files");
@@ -103,7 +126,7 @@ fn test_chain_thermal_steady_and_transient_from_files() {
 }
 
 #[test]
-fn test_chain_thermal_step_reads_the_sibling_tire_mesh() {
+fn test_chain_thermal_configuration_reads_the_tire_mesh_file() {
     let run = dir("step");
     write_mesh(&run);
     let op = Operating {
@@ -117,25 +140,30 @@ fn test_chain_thermal_step_reads_the_sibling_tire_mesh() {
         contained_air_c: Some(36.0),
         interface_mu: None,
     };
-    let s = roadgrip_thermal::cli::chain_step(&run.join("tire-heat"), &op).unwrap();
+    let s = chain_heat(&run, &op).unwrap();
     assert_eq!(s.get("source"), Some("prescribed"));
-    let power: f64 = s.get("prescribed_rolling_loss").unwrap().parse().unwrap();
     let heat: f64 = s.get("heat_generated").unwrap().parse().unwrap();
+    let power = 0.010 * 4000.0 * 70.0 / 3.6;
     assert!(
-        (power - 0.010 * 4000.0 * 70.0 / 3.6).abs() < 1e-9 && (heat - power).abs() < 1e-9 * power
+        (heat - power).abs() < 1e-9 * power,
+        "{heat} W against {power} W"
     );
     let t: Temperature = read_document(&run.join("tire-heat").join("temperature.ron"))
         .unwrap()
         .payload;
     assert!(t.heat_balance.relative_imbalance < 1e-8);
-    // without a tire mesh in the run directory the step says what is missing
-    let e = roadgrip_thermal::cli::chain_step(&dir("empty").join("tire-heat"), &op)
+    // without the tire-mesh stage's file the stage names the file it could not read
+    let cfg = roadgrip_chain::stages::thermal_config(
+        &op,
+        dir("empty").join("tire-mesh").join("tire_mesh.ron"),
+        roadgrip_thermal::Sources::Regions(vec![("TREAD".into(), 1e4)]),
+        None,
+        false,
+    );
+    let e = roadgrip_thermal::stage::run(&cfg, &dir("empty").join("tire-heat"))
         .unwrap_err()
         .to_string();
-    assert!(
-        e.contains("tire_mesh.ron") && e.contains("tire-mesh stage"),
-        "{e}"
-    );
+    assert!(e.contains("tire_mesh.ron"), "{e}");
 }
 
 /// tire-mesh (PIARC 165R15 preset) -> tire-heat through the run directory, as `roadgrip run`
@@ -155,7 +183,7 @@ fn test_chain_tiremesh_preset_then_thermal() {
         contained_air_c: None,
         interface_mu: None,
     };
-    roadgrip_thermal::cli::chain_step(&run.join("tire-heat"), &op).unwrap();
+    chain_heat(&run, &op).unwrap();
     let t: Temperature = read_document(&run.join("tire-heat").join("temperature.ron"))
         .unwrap()
         .payload;

@@ -368,41 +368,24 @@ fn prony_fit(call: &StageCall) -> StageResult {
 
 /// Stage 2a on the scenario's tire: a preset name or a specification file.
 fn tire_mesh(call: &StageCall) -> StageResult {
-    let (spec, preset) = tire_source(&call.scenario.tire);
-    let args = roadgrip_tiremesh::cli::Args {
-        command: None,
-        spec,
-        preset,
-        groove_depth: None,
-        segments: None,
-        contact_arc: None,
-        material: None,
-        inflation: None,
-        out: Some(call.dir.clone()),
+    use roadgrip_tiremesh::stage::{run, Config, Source};
+    let source = match tire_source(&call.scenario.tire) {
+        (Some(spec), _) => Source::Spec(spec),
+        (None, preset) => Source::Preset(preset.unwrap_or_default()),
     };
-    roadgrip_tiremesh::cli::run(&args).map_err(|e| e.to_string())
+    run(&Config::new(source), &call.dir).map_err(|e| e.to_string())
 }
 
-/// Stage 2b: the scenario's mix on a 100 x 80 mm patch at 0.25 mm (about 0.3 s).
+/// The chain's pavement patch (100 x 80 mm, m) and grid spacing (0.25 mm, m): about 0.3 s.
+const PAVEMENT_PATCH_M: (f64, f64) = (0.100, 0.080);
+const PAVEMENT_DX_M: f64 = 0.25e-3;
+
+/// Stage 2b: the scenario's mix on the chain's patch.
 fn pave_surface(call: &StageCall) -> StageResult {
-    use clap::Parser;
-    let seed = call.scenario.seed.to_string();
-    let out = call.dir.display().to_string();
-    let args = roadgrip_pavement::cli::Args::try_parse_from([
-        "pave-surface",
-        "--mix",
-        &call.scenario.mix,
-        "--seed",
-        &seed,
-        "--size",
-        "100x80mm",
-        "--dx",
-        "0.25mm",
-        "--out",
-        &out,
-    ])
-    .map_err(|e| e.to_string())?;
-    roadgrip_pavement::cli::run(&args).map_err(|e| e.to_string())
+    let s = call.scenario;
+    let cfg =
+        roadgrip_pavement::stage::Config::mix(&s.mix, s.seed, PAVEMENT_PATCH_M, PAVEMENT_DX_M);
+    roadgrip_pavement::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
 /// Stage 5 on the tire-mesh (and prony-fit) outputs, with the heat sources the dissipation
@@ -417,46 +400,41 @@ fn tire_heat(call: &StageCall) -> StageResult {
     let computed = call.upstream.file("dissipate", HEAT_SOURCE);
     let power =
         roadgrip_thermal::sources::ROLLING_RESISTANCE_COEFFICIENT * op.load_n * op.speed_m_s;
-    let mut args = thermal_args(
+    let sources = match &computed {
+        Some(file) => roadgrip_thermal::Sources::File(file.clone()),
+        None => roadgrip_thermal::Sources::Regions(region_sources(&mesh_path, power)?),
+    };
+    let cfg = thermal_config(
         op,
-        mesh_path.clone(),
+        mesh_path,
+        sources,
         call.upstream.file("prony-fit", MATERIAL),
-        call.dir.clone(),
         call.plots,
     );
-    match &computed {
-        Some(file) => args.source = Some(file.clone()),
-        None => args.region_source = Some(region_sources(&mesh_path, power)?),
-    }
-    let mut s = roadgrip_thermal::run(&args).map_err(|e| e.to_string())?;
+    let mut s = roadgrip_thermal::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())?;
     if computed.is_none() {
         s.num("prescribed_rolling_loss", power, "W");
     }
     Ok(s)
 }
 
-/// The thermal stage's arguments for the operating condition `op` on `mesh` (with the rubber's
-/// thermal constants from `material` when given), writing into `out`; the sources are the
-/// caller's.
-pub fn thermal_args(
+/// The thermal stage's run for the operating condition `op` on `mesh` with `sources` (and the
+/// rubber's thermal constants from `material` when given).
+pub fn thermal_config(
     op: &Operating,
     mesh: PathBuf,
+    sources: roadgrip_thermal::Sources,
     material: Option<PathBuf>,
-    out: PathBuf,
     plots: bool,
-) -> roadgrip_thermal::Args {
-    let c = |t: f64| format!("{t}C");
-    roadgrip_thermal::Args {
-        mesh,
-        material,
-        ambient: Some(c(op.ambient_c)),
-        pavement: Some(c(op.pavement_c)),
-        air: Some(c(op.contained_air())),
-        speed: Some(format!("{}m/s", op.speed_m_s)),
-        no_plots: !plots,
-        out,
-        ..Default::default()
-    }
+) -> roadgrip_thermal::Config {
+    let mut cfg = roadgrip_thermal::Config::new(mesh, sources);
+    cfg.material = material;
+    cfg.ambient_c = Some(op.ambient_c);
+    cfg.pavement_c = Some(op.pavement_c);
+    cfg.air_c = Some(op.contained_air());
+    cfg.speed_m_s = Some(op.speed_m_s);
+    cfg.plots = plots;
+    cfg
 }
 
 /// Stage 4: the heat sources of the rolling tire (tire-roll's last point) on the tire-mesh
@@ -475,14 +453,15 @@ fn dissipate(call: &StageCall) -> StageResult {
     roadgrip_dissipation::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
-/// The `--region-source` list of a rolling loss `power_w` on the mesh in `mesh_path`
-/// (REGION=W/m^3,...). The mesh file holds the 3D revolve too and takes longer to read than
-/// the steady solve takes, so the lists are kept for the life of the process, keyed by the
-/// file (path, length, modification time) and the power: a study's cases at one load and
-/// speed read it once here.
-fn region_sources(mesh_path: &Path, power_w: f64) -> Result<String, String> {
+/// The prescribed per-region rates (W/m^3) of a rolling loss `power_w` on the mesh in
+/// `mesh_path`. The mesh file holds the 3D revolve too and takes longer to read than the
+/// steady solve takes, so the rates are kept for the life of the process, keyed by the file
+/// (path, length, modification time) and the power: a study's cases at one load and speed
+/// read it once here.
+fn region_sources(mesh_path: &Path, power_w: f64) -> Result<Vec<(String, f64)>, String> {
     type Key = (PathBuf, u64, std::time::SystemTime, u64);
-    static KNOWN: Mutex<BTreeMap<Key, String>> = Mutex::new(BTreeMap::new());
+    type Rates = Vec<(String, f64)>;
+    static KNOWN: Mutex<BTreeMap<Key, Rates>> = Mutex::new(BTreeMap::new());
     let meta = std::fs::metadata(mesh_path).map_err(|e| format!("{}: {e}", mesh_path.display()))?;
     let key: Key = (
         mesh_path.to_path_buf(),
@@ -490,23 +469,19 @@ fn region_sources(mesh_path: &Path, power_w: f64) -> Result<String, String> {
         meta.modified().map_err(|e| e.to_string())?,
         power_w.to_bits(),
     );
-    if let Some(list) = KNOWN.lock().expect("no panic while holding it").get(&key) {
-        return Ok(list.clone());
+    if let Some(rates) = KNOWN.lock().expect("no panic while holding it").get(&key) {
+        return Ok(rates.clone());
     }
     let mesh = read_document::<TireMesh>(mesh_path)
         .map_err(|e| e.to_string())?
         .payload;
     let volumes = roadgrip_thermal::model::cell_volumes(&mesh).map_err(|e| e.to_string())?;
-    let list = roadgrip_thermal::sources::rolling_loss_rates(&mesh, &volumes, power_w)
-        .iter()
-        .map(|(r, q)| format!("{r}={q}"))
-        .collect::<Vec<_>>()
-        .join(",");
+    let rates = roadgrip_thermal::sources::rolling_loss_rates(&mesh, &volumes, power_w);
     KNOWN
         .lock()
         .expect("no panic while holding it")
-        .insert(key, list.clone());
-    Ok(list)
+        .insert(key, rates.clone());
+    Ok(rates)
 }
 
 /// Stage 3 (static) on the scenario's tire, meshed at the spec's static-footprint density (its

@@ -22,7 +22,7 @@
 //! texture comes from the transient stage once it exists.
 
 use crate::layout::{self, Upstream, FOOTPRINT, HEAT_SOURCE, MATERIAL, ROLLING, TIRE_MESH};
-use crate::stages::{self, thermal_args, StageCall};
+use crate::stages::{self, thermal_config, StageCall};
 use crate::ChainError;
 use roadgrip_plot::{Chart, Series};
 use roadgrip_rolling::stage::RubberTemperature;
@@ -194,16 +194,16 @@ fn run_pass(
         record("dissipate", t);
     }
     let t = Instant::now();
-    let mut heat = thermal_args(
+    let mut heat = thermal_config(
         op,
         inputs.mesh.clone(),
+        roadgrip_thermal::Sources::File(diss_dir.join(HEAT_SOURCE)),
         Some(inputs.material.clone()),
-        dir.join("tire-heat"),
         opts.plots,
     );
-    heat.source = Some(diss_dir.join(HEAT_SOURCE));
     heat.quiet = true;
-    roadgrip_thermal::run(&heat).map_err(|e| stage_error("tire-heat", e))?;
+    roadgrip_thermal::stage::run(&heat, &dir.join("tire-heat"))
+        .map_err(|e| stage_error("tire-heat", e))?;
     record("tire-heat", t);
     completed_pass(dir).ok_or_else(|| {
         stage_error(
@@ -402,16 +402,15 @@ fn sources_off(
     };
     let file = dir.join("heat_source_off.ron");
     write_document(&file, &doc)?;
-    let mut a = thermal_args(
+    let mut a = thermal_config(
         &inputs.operating,
         inputs.mesh.clone(),
+        roadgrip_thermal::Sources::File(file),
         Some(inputs.material.clone()),
-        dir.clone(),
         plots,
     );
-    a.source = Some(file);
     a.quiet = true;
-    roadgrip_thermal::run(&a).map_err(|e| stage_error("sources-off", e))?;
+    roadgrip_thermal::stage::run(&a, &dir).map_err(|e| stage_error("sources-off", e))?;
     let t = read_document::<Temperature>(&dir.join("temperature.ron"))?.payload;
     t.averages
         .iter()
@@ -431,19 +430,20 @@ pub fn warm_up(
     let op = &inputs.operating;
     let transient =
         |dir: &str, until_s: f64, stop_s: Option<f64>| -> Result<Temperature, ChainError> {
-            let mut a = thermal_args(
+            let mut a = thermal_config(
                 op,
                 inputs.mesh.clone(),
+                roadgrip_thermal::Sources::File(heat_source.to_path_buf()),
                 Some(inputs.material.clone()),
-                out.join(dir),
                 plots,
             );
-            a.source = Some(heat_source.to_path_buf());
-            a.transient = true;
-            a.until = Some(format!("{until_s}s"));
-            a.stop_at = stop_s.map(|t| format!("{t}s"));
+            a.transient = Some(roadgrip_thermal::Transient {
+                until_s: Some(until_s),
+                stop_at_s: stop_s,
+                ..Default::default()
+            });
             a.quiet = true;
-            roadgrip_thermal::run(&a).map_err(|e| stage_error(dir, e))?;
+            roadgrip_thermal::stage::run(&a, &out.join(dir)).map_err(|e| stage_error(dir, e))?;
             Ok(read_document::<Temperature>(&out.join(dir).join("temperature.ron"))?.payload)
         };
     let warm = transient("warm-up", TRANSIENT_SPAN_S, None)?;

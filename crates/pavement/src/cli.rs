@@ -9,24 +9,13 @@
 //! Every run writes `surface.ron`, `surface.png`, `summary.csv` (and `surface.vtu`, `psd.csv`,
 //! `psd.png`); a CT run also writes the voxel hex mesh `voxels.vtu`.
 
-use crate::ct;
-use crate::deposit::Patch;
-use crate::generate::generate;
-use crate::mix::MixSpec;
-use crate::output::{summary_rows, write_all};
-use crate::readers::{self, Grid};
-use crate::texture;
-use crate::voxelmesh::voxel_mesh;
+use crate::stage::{self, Config, Source};
 use crate::Error;
 use clap::{ArgGroup, Parser};
-use roadgrip_state::atomic::create_dir;
-use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
-use roadgrip_state::surface::Surface;
 use roadgrip_state::units::{parse_list, parse_quantity, Dimension};
-use roadgrip_state::{InputFile, RunOutcome, StateError};
-use std::path::{Path, PathBuf};
-use std::time::Instant;
+use roadgrip_state::StateError;
+use std::path::PathBuf;
 
 #[derive(Parser, Debug, Clone)]
 #[command(
@@ -77,9 +66,6 @@ pub struct Args {
     pub out: PathBuf,
 }
 
-/// Most voxels a synthetic specimen may have (one byte each, plus 1/8 for the mastic bit sets).
-pub const MAX_VOXELS: f64 = 1.5e9;
-
 /// Parse `200x150mm` into (lx, ly) in m.
 pub fn parse_size(text: &str) -> Result<(f64, f64), StateError> {
     let v = parse_list(&text.replace(['x', 'X'], ","), Dimension::Length)?;
@@ -115,161 +101,52 @@ fn parse_thresholds(text: &str) -> Result<(u8, u8), StateError> {
     }
 }
 
-fn surface_from_grid(g: Grid, source: String) -> Surface {
-    let metrics = texture::metrics(&g.heights_m, g.nx, g.ny, g.dx_m);
-    Surface {
-        source,
-        nx: g.nx,
-        ny: g.ny,
-        dx_m: g.dx_m,
-        dy_m: g.dy_m,
-        periodic: false,
-        heights_m: g.heights_m,
-        metrics,
-        voids: None,
-    }
-}
-
-/// Run the stage; returns the summary written to `summary.csv`.
-pub fn run(args: &Args) -> Result<Summary, Error> {
-    let mut prov = ProvenanceBuilder::new("pave-surface", env!("CARGO_PKG_VERSION"));
-    let mut summary = Summary::new();
-    if args.write_ct.is_some() && args.mix.is_none() {
-        return Err(Error::Usage(
-            "--write-ct writes the CT stack of a synthetic specimen: it needs --mix".into(),
-        ));
-    }
-    let _lock = roadgrip_state::lock::OutputLock::acquire(&args.out, "pave-surface")?;
-    let started = Instant::now();
-    let surface = if let Some(name) = &args.mix {
-        let (mix, context, bytes) = MixSpec::load(name)?;
-        let (lx, ly) = parse_size(&args.size)?;
-        let dx = positive_length(&args.dx, "--dx")?;
-        let dmax = mix.sieves_mm[0] * 1e-3;
-        if lx < 2.0 * dmax || ly < 2.0 * dmax {
-            return Err(Error::Usage(format!(
-                "--size {}: the patch must be at least twice the largest aggregate ({} mm) in each direction",
-                args.size, mix.sieves_mm[0]
-            )));
+impl Args {
+    /// The stage's [`Config`] of these arguments: quantities parsed to SI, the source chosen.
+    pub fn config(&self) -> Result<Config, Error> {
+        if self.write_ct.is_some() && self.mix.is_none() {
+            return Err(Error::Usage(
+                "--write-ct writes the CT stack of a synthetic specimen: it needs --mix".into(),
+            ));
         }
-        if dx > 0.1 * dmax || lx / dx > 20_000.0 || ly / dx > 20_000.0 {
-            return Err(Error::Usage(format!(
-                "--dx {}: expected at most a tenth of the largest aggregate ({} mm) and at most 20000 cells per side",
-                args.dx, mix.sieves_mm[0]
-            )));
-        }
-        let voxels = (lx / dx).round()
-            * (ly / dx).round()
-            * ((mix.generator.layer_thickness_mm * 1e-3 / dx).ceil() + 2.0);
-        if voxels > MAX_VOXELS {
-            return Err(Error::Usage(format!(
-                "--size {} at --dx {}: the specimen would have {voxels:.3e} voxels (one byte each), more than the {MAX_VOXELS:.1e} allowed; use a coarser --dx or a smaller --size",
-                args.size, args.dx
-            )));
-        }
-        prov.input(InputFile::from_bytes(&context, &bytes))
-            .parameter("mix", &mix.name)
-            .parameter("seed", args.seed)
-            .parameter("size", &args.size)
-            .parameter("dx", &args.dx);
-        let patch = Patch {
-            lx_m: lx,
-            ly_m: ly,
-            dx_m: dx,
-        };
-        let g = generate(&mix, &patch, args.seed);
-        let gen_s = started.elapsed().as_secs_f64();
-        if let Some(dir) = &args.write_ct {
-            let n = ct::write_stack(&g.specimen, dir, args.seed)?;
-            summary.num("ct_slices", n as f64, "-");
-        }
-        summary
-            .text("mix", &mix.name, "-")
-            .num("particles", g.deposit.particles as f64, "-")
-            .num("air_voids_target", mix.air_voids_pct / 100.0, "-");
-        if let Some(t) = mix.measured_texture_depth_mm {
-            summary.num("measured_texture_depth", t, "mm");
-        }
-        summary.num("generation_time", gen_s, "s");
-        g.surface
-    } else if let Some(path) = &args.heightmap {
-        prov.input(InputFile::hash(path)?);
-        let is_xyz = path
-            .extension()
-            .is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
-        let grid = if is_xyz {
-            readers::read_xyz(path)?
+        let source = if let Some(mix) = &self.mix {
+            Source::Mix {
+                mix: mix.clone(),
+                seed: self.seed,
+                size_m: parse_size(&self.size)?,
+                dx_m: positive_length(&self.dx, "--dx")?,
+                write_ct: self.write_ct.clone(),
+            }
+        } else if let Some(path) = &self.heightmap {
+            Source::HeightMap {
+                path: path.clone(),
+                dx_m: positive_length(&self.dx, "--dx")?,
+            }
+        } else if let Some(path) = &self.profile {
+            Source::Profile { path: path.clone() }
+        } else if let Some(dir) = &self.ct {
+            let voxel = self.voxel.as_deref().ok_or_else(|| {
+                Error::Usage("--ct needs --voxel, the CT voxel size (e.g. --voxel 0.1mm)".into())
+            })?;
+            Source::Ct {
+                dir: dir.clone(),
+                voxel_m: positive_length(voxel, "--voxel")?,
+                thresholds: parse_thresholds(&self.thresholds)?,
+                min_hole: self.min_hole,
+                coarsen: self.coarsen,
+            }
         } else {
-            let dx = positive_length(&args.dx, "--dx")?;
-            prov.parameter("dx", &args.dx);
-            readers::read_csv_grid(path, dx)?
+            return Err(Error::Usage(
+                "give one of --mix, --heightmap, --profile or --ct".into(),
+            ));
         };
-        surface_from_grid(grid, format!("heightmap {}", path.display()))
-    } else if let Some(path) = &args.profile {
-        prov.input(InputFile::hash(path)?);
-        surface_from_grid(
-            readers::read_profile(path)?,
-            format!("profile {}", path.display()),
-        )
-    } else if let Some(dir) = &args.ct {
-        let voxel = args.voxel.as_deref().ok_or_else(|| {
-            Error::Usage("--ct needs --voxel, the CT voxel size (e.g. --voxel 0.1mm)".into())
-        })?;
-        let voxel = positive_length(voxel, "--voxel")?;
-        let thresholds = parse_thresholds(&args.thresholds)?;
-        prov.parameter("voxel", args.voxel.as_deref().unwrap_or(""))
-            .parameter("thresholds", &args.thresholds);
-        for f in ct::slice_files(dir)? {
-            prov.input(InputFile::hash(&f)?);
-        }
-        ct_surface(dir, voxel, thresholds, args, &mut summary)?
-    } else {
-        return Err(Error::Usage(
-            "give one of --mix, --heightmap, --profile or --ct".into(),
-        ));
-    };
-    let mut rows = Summary::new();
-    summary_rows(&surface, &mut rows);
-    rows.rows.extend(summary.rows);
-    write_all(
-        &args.out,
-        &surface,
-        prov.finish(RunOutcome::Completed),
-        &rows,
-    )?;
-    Ok(rows)
+        Ok(Config { source })
+    }
 }
 
-fn ct_surface(
-    dir: &Path,
-    voxel: f64,
-    thresholds: (u8, u8),
-    args: &Args,
-    summary: &mut Summary,
-) -> Result<Surface, Error> {
-    let mut s = ct::read_stack(dir, voxel, thresholds, args.min_hole)?;
-    let (_, mask) = s.void_analysis();
-    let heights = s.heights();
-    let metrics = texture::metrics(&heights, s.nx, s.ny, voxel);
-    let mesh = voxel_mesh(&s, args.coarsen);
-    create_dir(&args.out)?;
-    mesh.write(&args.out.join("voxels.vtu"))?;
-    summary.num("ct_slices", s.nz as f64, "-").num(
-        "voxel_mesh_cells",
-        mesh.types.len() as f64,
-        "-",
-    );
-    Ok(Surface {
-        source: format!("ct {}", dir.display()),
-        nx: s.nx,
-        ny: s.ny,
-        dx_m: voxel,
-        dy_m: voxel,
-        periodic: false,
-        heights_m: heights,
-        metrics,
-        voids: Some(mask),
-    })
+/// Run the stage as the arguments say; returns the summary written to `summary.csv`.
+pub fn run(args: &Args) -> Result<Summary, Error> {
+    stage::run(&args.config()?, &args.out)
 }
 
 #[cfg(test)]

@@ -4,7 +4,8 @@
 //! mastic filled to the binder volume: [`deposit`], [`specimen`], [`generate`]), a height map or
 //! laser profile ([`readers`]) or a CT image stack ([`ct`]); its texture is measured by
 //! [`texture`] (MPD per ISO 13473-1, ETD, RMS) and [`psd`]; [`output`] writes the `surface`
-//! state, pictures, VTU and `summary.csv`; [`cli`] is the `pave-surface` command line.
+//! state, pictures, VTU and `summary.csv`; [`stage`] is the stage as a typed call (`Config`,
+//! `run`) and [`cli`] the `pave-surface` command line that parses into it.
 
 pub mod cli;
 pub mod ct;
@@ -17,6 +18,7 @@ pub mod psd;
 pub mod readers;
 pub mod rng;
 pub mod specimen;
+pub mod stage;
 pub mod texture;
 pub mod voxelmesh;
 

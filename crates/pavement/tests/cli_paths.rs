@@ -130,3 +130,38 @@ fn test_heightmap_square_wave_mpd_csv_and_xyz() {
         assert!(s.get("porosity").is_none(), "a height map knows no volume");
     }
 }
+
+/// The command line only parses into the stage's `Config`: `--size 32x32mm --dx 0.5mm` gives
+/// the typed call's surface with the same numbers in SI (the chain calls it so), height for
+/// height.
+#[test]
+fn test_the_command_line_and_the_typed_config_make_the_same_surface() {
+    let d = dir("typed");
+    let (by_cli, by_config) = (d.join("cli"), d.join("config"));
+    run(&args(&[
+        "--mix",
+        "SMA",
+        "--seed",
+        "3",
+        "--size",
+        "32x32mm",
+        "--dx",
+        "0.5mm",
+        "--out",
+        by_cli.to_str().unwrap(),
+    ]))
+    .unwrap();
+    let cfg = roadgrip_pavement::stage::Config::mix("SMA", 3, (0.032, 0.032), 0.5e-3);
+    roadgrip_pavement::stage::run(&cfg, &by_config).unwrap();
+    let read = |p: &std::path::Path| read_document::<Surface>(&p.join("surface.ron")).unwrap();
+    let (a, b) = (read(&by_cli).payload, read(&by_config).payload);
+    assert_eq!((a.nx, a.ny), (b.nx, b.ny));
+    assert_eq!(a.heights_m, b.heights_m);
+    // a parsing mistake in the typed call is refused with the field's flag and value
+    let bad = roadgrip_pavement::stage::Config::mix("SMA", 3, (0.032, 0.032), -0.5e-3);
+    let e = roadgrip_pavement::stage::run(&bad, &d.join("bad"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--dx") && e.contains("positive"), "{e}");
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -12,7 +12,8 @@
 //! of the revolution spent in the footprint), bead to rim (88000) and liner to the contained air
 //! (5.9). The program reads top-down: set up the [`model`] (assemble the linear operators once),
 //! solve [`steady`] (Newton, radiation is nonlinear) or [`transient`] (variable-step BDF2 with a
-//! local error estimate), then write the files. Rebar layers are smeared into the belt package
+//! local error estimate), then write the files; [`stage`] is the run as a typed call (`Config`),
+//! [`cli`] the command line that parses into it. Rebar layers are smeared into the belt package
 //! regions (a steel-cord composite in `data/thermal/materials.ron`) and ignored elsewhere.
 //! [`ccx`] writes the same problem for CalculiX; [`sample`] makes small meshes for tests and
 //! benchmarks.
@@ -26,10 +27,12 @@ pub mod probes;
 pub mod properties;
 pub mod sample;
 pub mod sources;
+pub mod stage;
 pub mod steady;
 pub mod transient;
 
 pub use cli::{run, Args};
+pub use stage::{Config, Sources, Transient};
 
 use roadgrip_fem::sparse::SolverError;
 use roadgrip_state::StateError;

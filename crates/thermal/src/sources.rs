@@ -8,9 +8,9 @@ use roadgrip_state::tire_mesh::{Cell2d, TireMesh};
 use roadgrip_state::{read_document, StateError};
 use std::path::Path;
 
-/// Parse `REGION=W_PER_M3,REGION=W_PER_M3,...`; every region must exist in `mesh` and every
-/// rate be finite and >= 0 (dissipation does not cool).
-pub fn parse_region_rates(text: &str, mesh: &TireMesh) -> Result<Vec<(String, f64)>, Error> {
+/// Parse `REGION=W_PER_M3,REGION=W_PER_M3,...` (W/m^3; a region given twice keeps its last
+/// rate); the regions and rates are checked against the mesh by [`check_region_rates`].
+pub fn parse_region_rates(text: &str) -> Result<Vec<(String, f64)>, Error> {
     let mut out: Vec<(String, f64)> = Vec::new();
     for item in text.split(',').map(str::trim).filter(|s| !s.is_empty()) {
         let (name, value) = item.split_once('=').ok_or_else(|| {
@@ -24,26 +24,34 @@ pub fn parse_region_rates(text: &str, mesh: &TireMesh) -> Result<Vec<(String, f6
                 "--region-source \"{item}\": \"{value}\" is not a number (W/m^3)"
             ))
         })?;
+        out.retain(|(n, _)| n != name);
+        out.push((name.to_string(), value));
+    }
+    Ok(out)
+}
+
+/// Check per-region rates (W/m^3) against `mesh`: at least one, every region in the mesh,
+/// every rate finite and >= 0 (dissipation does not cool).
+pub fn check_region_rates(rates: &[(String, f64)], mesh: &TireMesh) -> Result<(), Error> {
+    if rates.is_empty() {
+        return Err(Error::Input(
+            "--region-source: no REGION=W_PER_M3 entries given".into(),
+        ));
+    }
+    for (name, value) in rates {
         if mesh.region(name).is_none() {
             return Err(Error::Input(format!(
                 "--region-source {name}: the mesh has no region \"{name}\" (it has {})",
                 mesh.regions.join(", ")
             )));
         }
-        if !(value >= 0.0 && value.is_finite()) {
+        if !(*value >= 0.0 && value.is_finite()) {
             return Err(Error::Input(format!(
                 "--region-source {name}={value}: a dissipation rate must be finite and >= 0 W/m^3"
             )));
         }
-        out.retain(|(n, _)| n != name);
-        out.push((name.to_string(), value));
     }
-    if out.is_empty() {
-        return Err(Error::Input(
-            "--region-source: no REGION=W_PER_M3 entries given".into(),
-        ));
-    }
-    Ok(out)
+    Ok(())
 }
 
 /// A heat-source state from per-region rates; `volumes` are the cells' volumes of
@@ -177,12 +185,15 @@ mod tests {
     #[test]
     fn test_region_source_list_is_checked() {
         let mesh = tire_section(10, 2);
+        let read = |text: &str| {
+            parse_region_rates(text).and_then(|r| check_region_rates(&r, &mesh).map(|_| r))
+        };
         assert_eq!(
-            parse_region_rates("TREAD=5e4, SIDEWALL=100", &mesh).unwrap(),
+            read("TREAD=5e4, SIDEWALL=100").unwrap(),
             vec![("TREAD".to_string(), 5e4), ("SIDEWALL".to_string(), 100.0)]
         );
         for bad in ["TREAD", "TREAD=x", "NOPE=1", "TREAD=-1", ""] {
-            assert!(parse_region_rates(bad, &mesh).is_err(), "{bad}");
+            assert!(read(bad).is_err(), "{bad}");
         }
     }
 }

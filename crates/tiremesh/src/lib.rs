@@ -6,7 +6,8 @@
 //! Users' own Abaqus cross-sections are read by [`import`].
 //!
 //! Reading order: [`presets`] -> [`contour`] -> [`section`] -> [`revolve`] -> [`checks`] -> [`mesh`] ->
-//! [`export_vtu`] / [`export_inp`] -> [`cli`].
+//! [`export_vtu`] / [`export_inp`] -> [`stage`] (the run as a typed call) -> [`cli`] (the
+//! command line that parses into it).
 
 pub mod checks;
 pub mod cli;
@@ -18,6 +19,7 @@ pub mod mesh;
 pub mod presets;
 pub mod revolve;
 pub mod section;
+pub mod stage;
 
 use roadgrip_state::StateError;
 

@@ -121,3 +121,29 @@ fn test_negative_inflation_is_refused_before_any_file_is_written() {
         );
     }
 }
+
+/// The command line only parses into the stage's `Config`: a worn E501 with `--groove-depth
+/// 5mm --segments 16` and the typed call with 0.005 m and 16 segments (as the chain makes it)
+/// write the same mesh.
+#[test]
+fn test_the_command_line_and_the_typed_config_write_the_same_mesh() {
+    use roadgrip_state::read_document;
+    use roadgrip_state::tire_mesh::TireMesh;
+    use roadgrip_tiremesh::stage::{self, Config, Source};
+    let dir = scratch("typed");
+    let mut a = args(dir.join("cli"));
+    a.preset = Some("astm-e501".into());
+    a.groove_depth = Some("5mm".into());
+    run(&a).unwrap();
+    let mut cfg = Config::new(Source::Preset("astm-e501".into()));
+    cfg.groove_depth_m = Some(0.005);
+    cfg.segments = Some(16);
+    stage::run(&cfg, &dir.join("config")).unwrap();
+    let read = |d: &str| {
+        read_document::<TireMesh>(&dir.join(d).join("tire_mesh.ron"))
+            .unwrap()
+            .payload
+    };
+    assert_eq!(read("cli"), read("config"));
+    let _ = std::fs::remove_dir_all(&dir);
+}

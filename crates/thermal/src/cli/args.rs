@@ -1,6 +1,8 @@
 //! The arguments of `tire-heat` and the parsing of their temperatures and quantities.
 
-use crate::{Error, ABSOLUTE_ZERO_C};
+use crate::properties::parse_override;
+use crate::stage::{checked_temperature, Config, Sources, Transient};
+use crate::{sources, Error};
 use clap::Parser;
 use roadgrip_state::units::{parse_quantity, Dimension};
 use std::path::PathBuf;
@@ -98,27 +100,77 @@ pub struct Args {
     pub out: PathBuf,
 }
 
-/// A temperature option (`default` when absent), above absolute zero; errors name `what`.
-pub(super) fn temperature(opt: &Option<String>, what: &str, default: f64) -> Result<f64, Error> {
-    let t = match opt {
-        Some(s) => parse_quantity(s, Dimension::TemperatureC)
-            .map_err(|e| Error::Input(format!("{what}: {e}")))?,
-        None => default,
-    };
-    if !(t > ABSOLUTE_ZERO_C && t.is_finite()) {
-        return Err(Error::Input(format!(
-            "{what} {t} C is below absolute zero (-273.15 C)"
-        )));
+impl Args {
+    /// The stage's [`Config`] of these arguments: quantities parsed to SI (errors name the
+    /// flag), temperatures checked against absolute zero.
+    pub fn config(&self) -> Result<Config, Error> {
+        let sources = match (&self.source, &self.region_source) {
+            (Some(p), _) => Sources::File(p.clone()),
+            (None, Some(list)) => Sources::Regions(sources::parse_region_rates(list)?),
+            (None, None) => {
+                return Err(Error::Input(
+                    "no heat sources: give --source SOURCE.ron (a heat-source state) or --region-source REGION=W_PER_M3,...".into(),
+                ))
+            }
+        };
+        let overrides = |list: &[String], what: &str| {
+            list.iter()
+                .map(|s| parse_override(s, what))
+                .collect::<Result<Vec<_>, _>>()
+        };
+        let transient = if self.transient {
+            Some(Transient {
+                until_s: quantity(&self.until, "--until", Dimension::Time)?,
+                stop_at_s: quantity(&self.stop_at, "--stop-at", Dimension::Time)?,
+                initial_c: temperature(&self.initial, "--initial")?,
+                dt_s: quantity(&self.dt, "--dt", Dimension::Time)?,
+                tolerance_k: self.tolerance,
+            })
+        } else {
+            None
+        };
+        Ok(Config {
+            mesh: self.mesh.clone(),
+            sources,
+            operating: self.operating.clone(),
+            ambient_c: temperature(&self.ambient, "--ambient")?,
+            pavement_c: temperature(&self.pavement, "--pavement")?,
+            air_c: temperature(&self.air, "--air")?,
+            rim_c: temperature(&self.rim, "--rim")?,
+            speed_m_s: quantity(&self.speed, "--speed", Dimension::Speed)?,
+            material: self.material.clone(),
+            materials: self.materials.clone(),
+            transient,
+            quiet: self.quiet,
+            h: overrides(&self.h, "--h")?,
+            emissivity: self.emissivity,
+            contact_fraction: self.contact_fraction,
+            contact_length_m: quantity(
+                &self.contact_length,
+                "--contact-length",
+                Dimension::Length,
+            )?,
+            k: overrides(&self.k, "--k")?,
+            rho_c: overrides(&self.rho_c, "--rho-c")?,
+            write_ccx: self.write_ccx,
+            plots: !self.no_plots,
+        })
     }
-    Ok(t)
+}
+
+/// A temperature option, checked above absolute zero; errors name `what`.
+fn temperature(opt: &Option<String>, what: &str) -> Result<Option<f64>, Error> {
+    opt.as_ref()
+        .map(|s| {
+            let t = parse_quantity(s, Dimension::TemperatureC)
+                .map_err(|e| Error::Input(format!("{what}: {e}")))?;
+            checked_temperature(t, what)
+        })
+        .transpose()
 }
 
 /// An optional quantity of dimension `dim`; errors name `what`.
-pub(super) fn quantity(
-    opt: &Option<String>,
-    what: &str,
-    dim: Dimension,
-) -> Result<Option<f64>, Error> {
+fn quantity(opt: &Option<String>, what: &str, dim: Dimension) -> Result<Option<f64>, Error> {
     opt.as_ref()
         .map(|s| parse_quantity(s, dim).map_err(|e| Error::Input(format!("{what}: {e}"))))
         .transpose()

@@ -2,8 +2,7 @@
 //! and the transient with its probe history, rise times and energy balance, gathered into the
 //! temperature state.
 
-use super::args::{quantity, temperature};
-use super::{report, setup, Args};
+use super::{checked_temperature, report, setup, Config};
 use crate::model::Model;
 use crate::probes::{self, Probe};
 use crate::steady::{self, LinearSystem, SteadyOptions};
@@ -17,37 +16,42 @@ use roadgrip_state::temperature::{
     AppliedBoundary, BoundaryFlow, EnergyBalance, HeatBalance, History, Peak, RegionAverage,
     RiseTime, Temperature,
 };
-use roadgrip_state::units::Dimension;
 use roadgrip_state::RunOutcome;
+use std::path::Path;
 use std::time::Instant;
 
-/// Run the stage: solve, write every file into `args.out`, return the summary.
-pub fn run(args: &Args) -> Result<Summary, Error> {
+/// Run the stage: solve, write every file into `out`, return the summary.
+pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let mut prov = ProvenanceBuilder::new("tire-heat", env!("CARGO_PKG_VERSION"));
-    let _lock = roadgrip_state::lock::OutputLock::acquire(&args.out, "tire-heat")?;
-    let su = setup(args, &mut prov)?;
+    let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-heat")?;
+    let su = setup(cfg, &mut prov)?;
     for w in &su.warnings {
         eprintln!("tire-heat: warning: {w}");
     }
-    let transient_opts = if args.transient {
-        let until = quantity(&args.until, "--until", Dimension::Time)?.unwrap_or(2500.0);
-        let stop = quantity(&args.stop_at, "--stop-at", Dimension::Time)?;
-        let mut o = TransientOptions::new(until, stop);
-        if let Some(tol) = args.tolerance {
-            o.tolerance_k = tol;
+    let transient_opts = match &cfg.transient {
+        Some(t) => {
+            let until = t.until_s.unwrap_or(2500.0);
+            let mut o = TransientOptions::new(until, t.stop_at_s);
+            if let Some(tol) = t.tolerance_k {
+                o.tolerance_k = tol;
+            }
+            o.dt_fixed_s = t.dt_s;
+            o.validate()?;
+            prov.parameter("until_s", until);
+            prov.parameter(
+                "stop_at_s",
+                t.stop_at_s.map_or("none".into(), |s| s.to_string()),
+            );
+            Some(o)
         }
-        o.dt_fixed_s = quantity(&args.dt, "--dt", Dimension::Time)?;
-        o.validate()?;
-        prov.parameter("until_s", until);
-        prov.parameter("stop_at_s", stop.map_or("none".into(), |s| s.to_string()));
-        Some(o)
-    } else {
-        None
+        None => None,
     };
-    let initial = temperature(&args.initial, "--initial", su.env.ambient_c)?;
-    let out = &args.out;
+    let initial = match cfg.transient.as_ref().and_then(|t| t.initial_c) {
+        Some(t) => checked_temperature(t, "initial temperature")?,
+        None => su.env.ambient_c,
+    };
     create_dir(out)?;
-    if args.write_ccx {
+    if cfg.write_ccx {
         let deck = ccx::deck(
             &su.mesh,
             &su.props,
@@ -125,7 +129,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
             };
             let mut te = vec![0.0; su.mesh.mesh2d.cells.len()];
             let mut hottest = (f64::NEG_INFINITY, 0.0);
-            let progress = Progress::new("tire-heat", ProgressMode::detect(args.quiet));
+            let progress = Progress::new("tire-heat", ProgressMode::detect(cfg.quiet));
             let mut last = TimeStatus {
                 step: 0,
                 time_s: 0.0,
@@ -254,8 +258,8 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
     let p = su.mesh.mesh2d.nodes[peak_node];
     let doc = Temperature {
         mesh_name: su.mesh.name.clone(),
-        mesh_file: std::fs::canonicalize(&args.mesh)
-            .unwrap_or_else(|_| args.mesh.clone())
+        mesh_file: std::fs::canonicalize(&cfg.mesh)
+            .unwrap_or_else(|_| cfg.mesh.clone())
             .display()
             .to_string(),
         analysis,
@@ -314,7 +318,7 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
         &model.cell_volume,
         &prov,
         outcome,
-        !args.no_plots,
+        cfg.plots,
     )?;
     let figures = report::Figures {
         probes: &probes,

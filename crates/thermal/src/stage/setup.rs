@@ -1,18 +1,16 @@
 //! Everything a run needs, read and checked before any solve: the mesh, the operating
 //! condition, the properties per region, the heat sources and the boundary conditions.
 
-use super::args::{quantity, temperature};
-use super::Args;
+use super::{Config, Sources};
 use crate::boundary::{self, Coefficients, Environment, DEFAULT_CONTACT_LENGTH_M};
 use crate::model::cell_volumes;
-use crate::properties::{self, parse_override, MaterialTable};
-use crate::{sources, Error};
+use crate::properties::{self, MaterialTable};
+use crate::{sources, Error, ABSOLUTE_ZERO_C};
 use roadgrip_state::heat_source::HeatSource;
 use roadgrip_state::material::Material;
 use roadgrip_state::operating::{Operating, CONTAINED_AIR_RISE_K};
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::tire_mesh::TireMesh;
-use roadgrip_state::units::Dimension;
 use roadgrip_state::{read_document, InputFile, StateError, StateKind};
 
 /// Everything set up and checked, before any solve.
@@ -27,43 +25,48 @@ pub struct Setup {
 }
 
 /// Read and check every input (physically impossible values are refused here).
-pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> {
-    let mesh = read_document::<TireMesh>(&args.mesh)?.payload;
-    prov.input(InputFile::hash(&args.mesh)?);
-    mesh.validate(&args.mesh.display().to_string())?;
+pub fn setup(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> {
+    let mesh = read_document::<TireMesh>(&cfg.mesh)?.payload;
+    prov.input(InputFile::hash(&cfg.mesh)?);
+    mesh.validate(&cfg.mesh.display().to_string())?;
     if mesh.mesh2d.cells.is_empty() {
         return Err(StateError::invalid(
-            args.mesh.display().to_string(),
+            cfg.mesh.display().to_string(),
             "mesh2d.cells",
             "is empty; the thermal stage needs the 2D cross-section",
         )
         .into());
     }
-    let op: Option<Operating> = match &args.operating {
+    let op: Option<Operating> = match &cfg.operating {
         Some(p) => {
             prov.input(InputFile::hash(p)?);
             Some(read_document::<Operating>(p)?.payload)
         }
         None => None,
     };
-    let ambient = temperature(
-        &args.ambient,
-        "--ambient",
+    let given = |v: Option<f64>, what: &str, default: f64| match v {
+        Some(t) => checked_temperature(t, what),
+        None => Ok(default),
+    };
+    let ambient = given(
+        cfg.ambient_c,
+        "ambient temperature",
         op.as_ref().map_or(20.0, |o| o.ambient_c),
     )?;
-    let pavement = temperature(
-        &args.pavement,
-        "--pavement",
+    let pavement = given(
+        cfg.pavement_c,
+        "pavement temperature",
         op.as_ref().map_or(25.0, |o| o.pavement_c),
     )?;
-    let air = temperature(
-        &args.air,
-        "--air",
+    let air = given(
+        cfg.air_c,
+        "contained-air temperature",
         op.as_ref()
             .map_or(ambient + CONTAINED_AIR_RISE_K, |o| o.contained_air()),
     )?;
-    let rim = temperature(&args.rim, "--rim", air)?;
-    let speed = quantity(&args.speed, "--speed", Dimension::Speed)?
+    let rim = given(cfg.rim_c, "rim temperature", air)?;
+    let speed = cfg
+        .speed_m_s
         .unwrap_or(op.as_ref().map_or(70.0 / 3.6, |o| o.speed_m_s));
     let env = Environment {
         ambient_c: ambient,
@@ -73,63 +76,47 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
         speed_m_s: speed,
     };
 
-    let table = match &args.materials {
+    let table = match &cfg.materials {
         Some(p) => {
             prov.input(InputFile::hash(p)?);
             properties::read_table(p)?
         }
         None => MaterialTable::embedded(),
     };
-    let material: Option<Material> = match &args.material {
+    let material: Option<Material> = match &cfg.material {
         Some(p) => {
             prov.input(InputFile::hash(p)?);
             Some(read_document::<Material>(p)?.payload)
         }
         None => None,
     };
-    let material_path = args.material.as_ref().map(|p| p.display().to_string());
-    let k_over = args
-        .k
-        .iter()
-        .map(|s| parse_override(s, "--k"))
-        .collect::<Result<Vec<_>, _>>()?;
-    let rc_over = args
-        .rho_c
-        .iter()
-        .map(|s| parse_override(s, "--rho-c"))
-        .collect::<Result<Vec<_>, _>>()?;
+    let material_path = cfg.material.as_ref().map(|p| p.display().to_string());
     let (props, mut warnings) = properties::resolve(
         &mesh,
         &table,
         material.as_ref().zip(material_path.as_deref()),
-        &k_over,
-        &rc_over,
+        &cfg.k,
+        &cfg.rho_c,
     )?;
 
     let volumes = cell_volumes(&mesh)?;
-    let source = match (&args.source, &args.region_source) {
-        (Some(p), _) => {
+    let source = match &cfg.sources {
+        Sources::File(p) => {
             prov.input(InputFile::hash(p)?);
             sources::read(p, &mesh)?
         }
-        (None, Some(list)) => {
-            let rates = sources::parse_region_rates(list, &mesh)?;
-            let s = sources::prescribed(&mesh, &rates, &volumes);
+        Sources::Regions(rates) => {
+            sources::check_region_rates(rates, &mesh)?;
+            let s = sources::prescribed(&mesh, rates, &volumes);
             s.check("--region-source")?;
             s
         }
-        (None, None) => {
-            return Err(Error::Input(
-                "no heat sources: give --source SOURCE.ron (a heat-source state) or --region-source REGION=W_PER_M3,...".into(),
-            ))
-        }
     };
 
-    let (fraction, note) = match args.contact_fraction {
+    let (fraction, note) = match cfg.contact_fraction {
         Some(f) => (f, "given by --contact-fraction".to_string()),
         None => {
-            let len = quantity(&args.contact_length, "--contact-length", Dimension::Length)?
-                .unwrap_or(DEFAULT_CONTACT_LENGTH_M);
+            let len = cfg.contact_length_m.unwrap_or(DEFAULT_CONTACT_LENGTH_M);
             if len.is_nan() || len < 0.0 {
                 return Err(Error::Input(format!(
                     "--contact-length {len} m must be >= 0"
@@ -144,17 +131,12 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
             }
         }
     };
-    let h_over = args
-        .h
-        .iter()
-        .map(|s| parse_override(s, "--h"))
-        .collect::<Result<Vec<_>, _>>()?;
     let coefficients = Coefficients::new(
         speed,
-        args.emissivity.unwrap_or(boundary::EMISSIVITY_RUBBER),
+        cfg.emissivity.unwrap_or(boundary::EMISSIVITY_RUBBER),
         fraction,
         note,
-        &h_over,
+        &cfg.h,
     )?;
     let (conditions, w) = coefficients.conditions(&mesh, &env);
     warnings.extend(w);
@@ -178,4 +160,14 @@ pub fn setup(args: &Args, prov: &mut ProvenanceBuilder) -> Result<Setup, Error> 
         coefficients,
         warnings,
     })
+}
+
+/// `t_c` (C) if it lies above absolute zero; errors name `what`.
+pub(crate) fn checked_temperature(t_c: f64, what: &str) -> Result<f64, Error> {
+    if !(t_c > ABSOLUTE_ZERO_C && t_c.is_finite()) {
+        return Err(Error::Input(format!(
+            "{what} {t_c} C is below absolute zero (-273.15 C)"
+        )));
+    }
+    Ok(t_c)
 }
