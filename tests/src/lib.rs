@@ -21,19 +21,16 @@ pub fn piarc_mesh(out: PathBuf) {
 /// 20 000 unknowns, the footprint within 1 % of the default mesh's) at 200 kPa and `load_n`
 /// with the rubber `material`, written by the tire-static stage into `dir/tire-static`.
 pub fn coarse_piarc_footprint(dir: &Path, material: &Path, load_n: f64) -> PathBuf {
-    use roadgrip_structure::cli::{run_with, Args, CaseArgs, RunArgs};
+    use roadgrip_structure::stage::{run, Case, Config, TireSource};
     let fp_dir = dir.join("tire-static");
-    let mut case = CaseArgs::for_tire(None, Some("piarc-165r15".into()), fp_dir.clone());
+    let mut case = Case::new(TireSource::Preset("piarc-165r15".into()));
     case.material = Some(material.to_path_buf());
     case.segments = Some(24);
-    case.element_size = Some("16mm".into());
-    let args = Args {
-        command: None,
-        run: RunArgs {
-            case,
-            loads: format!("{load_n}N"),
-        },
+    case.element_size_m = Some(0.016);
+    let cfg = Config {
+        case,
+        loads_n: vec![load_n],
     };
-    run_with(&args, Some(&roadgrip_chain::TireMesher)).expect("tire-static on the coarse PIARC");
+    run(&cfg, &fp_dir, Some(&roadgrip_chain::TireMesher)).expect("tire-static on the coarse PIARC");
     fp_dir
 }

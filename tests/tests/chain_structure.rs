@@ -101,3 +101,60 @@ fn test_chain_structure_refuses_impossible_loads_and_pressure() {
     let e = run(&args).unwrap_err().to_string();
     assert!(e.contains("--pressure"), "{e}");
 }
+
+/// The command line only parses into the stage's `Config`: `--pressure 150kPa --loads
+/// 150,300N` and the typed call with 150e3 Pa and [150, 300] N (as the chain makes it) give
+/// the same footprint state.
+#[test]
+fn test_the_command_line_and_the_typed_config_give_the_same_footprint() {
+    use roadgrip_structure::stage::{Case, Config, TireSource};
+    let dir = roadgrip_chain_tests::scratch("structure-typed");
+    let mesh_path = dir.join("tire_mesh.ron");
+    write_document(
+        &mesh_path,
+        &Document::new(
+            ToyTire {
+                n_theta: 24,
+                ..ToyTire::default()
+            }
+            .mesh(),
+            ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed),
+        ),
+    )
+    .unwrap();
+    let mut case = CaseArgs::for_mesh(mesh_path.clone(), dir.join("cli"));
+    case.pressure = "150kPa".into();
+    case.quiet = true;
+    run(&Args {
+        command: None,
+        run: RunArgs {
+            case,
+            loads: "150,300N".into(),
+        },
+    })
+    .unwrap();
+    let mut case = Case::new(TireSource::Mesh(mesh_path));
+    case.pressure_pa = 150e3;
+    case.quiet = true;
+    let cfg = Config {
+        case,
+        loads_n: vec![150.0, 300.0],
+    };
+    roadgrip_structure::stage::run(&cfg, &dir.join("config"), None).unwrap();
+    let read = |d: &str| {
+        read_document::<Footprint>(&dir.join(d).join("footprint.ron"))
+            .unwrap()
+            .payload
+    };
+    let (a, b) = (read("cli"), read("config"));
+    assert_eq!(a.deformed_nodes_m, b.deformed_nodes_m);
+    assert_eq!(a.result, b.result);
+    // the typed call refuses what the command line refuses, naming the flag
+    let mut bad = cfg.clone();
+    bad.loads_n = vec![300.0, 150.0];
+    let e = roadgrip_structure::stage::run(&bad, &dir.join("bad"), None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--loads") && e.contains("ascending"), "{e}");
+    assert!(!dir.join("bad").exists());
+}

@@ -350,12 +350,17 @@ fn tire_inputs(s: &Scenario) -> Result<Inputs, String> {
     Ok(vec![("tire", tire)])
 }
 
-/// The scenario's tire as (specification file, preset name): a `.ron` path or a preset.
-fn tire_source(tire: &str) -> (Option<PathBuf>, Option<String>) {
+/// The scenario's tire: a specification file (a `.ron` path) or a preset name.
+enum ScenarioTire<'a> {
+    Spec(PathBuf),
+    Preset(&'a str),
+}
+
+fn scenario_tire(tire: &str) -> ScenarioTire<'_> {
     if tire.ends_with(".ron") {
-        (Some(PathBuf::from(tire)), None)
+        ScenarioTire::Spec(PathBuf::from(tire))
     } else {
-        (None, Some(tire.to_string()))
+        ScenarioTire::Preset(tire)
     }
 }
 
@@ -369,9 +374,9 @@ fn prony_fit(call: &StageCall) -> StageResult {
 /// Stage 2a on the scenario's tire: a preset name or a specification file.
 fn tire_mesh(call: &StageCall) -> StageResult {
     use roadgrip_tiremesh::stage::{run, Config, Source};
-    let source = match tire_source(&call.scenario.tire) {
-        (Some(spec), _) => Source::Spec(spec),
-        (None, preset) => Source::Preset(preset.unwrap_or_default()),
+    let source = match scenario_tire(&call.scenario.tire) {
+        ScenarioTire::Spec(spec) => Source::Spec(spec),
+        ScenarioTire::Preset(name) => Source::Preset(name.to_string()),
     };
     run(&Config::new(source), &call.dir).map_err(|e| e.to_string())
 }
@@ -489,21 +494,22 @@ fn region_sources(mesh_path: &Path, power_w: f64) -> Result<Vec<(String, f64)>, 
 /// with prony-fit's material when that stage ran, inflated to the scenario's pressure and
 /// loaded to half and then the full wheel load.
 fn tire_static(call: &StageCall) -> StageResult {
+    use roadgrip_structure::stage::{run, Case, Config, TireSource};
     let op = &call.scenario.operating;
-    let (spec, preset) = tire_source(&call.scenario.tire);
-    let mut case = roadgrip_structure::cli::CaseArgs::for_tire(spec, preset, call.dir.clone());
-    case.pressure = format!("{}Pa", op.inflation_pa);
+    let tire = match scenario_tire(&call.scenario.tire) {
+        ScenarioTire::Spec(spec) => TireSource::Spec(spec),
+        ScenarioTire::Preset(name) => TireSource::Preset(name.to_string()),
+    };
+    let mut case = Case::new(tire);
+    case.pressure_pa = op.inflation_pa;
     case.material = call.upstream.file("prony-fit", MATERIAL);
     // the chain reports the stages itself
     case.quiet = true;
-    let args = roadgrip_structure::cli::Args {
-        command: None,
-        run: roadgrip_structure::cli::RunArgs {
-            case,
-            loads: format!("{},{}N", 0.5 * op.load_n, op.load_n),
-        },
+    let cfg = Config {
+        case,
+        loads_n: vec![0.5 * op.load_n, op.load_n],
     };
-    roadgrip_structure::cli::run_with(&args, Some(&TireMesher)).map_err(|e| e.to_string())
+    run(&cfg, &call.dir, Some(&TireMesher)).map_err(|e| e.to_string())
 }
 
 /// Stage 3b: steady rolling of the tire-static footprint with prony-fit's rubber at the

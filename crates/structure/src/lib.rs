@@ -9,3 +9,4 @@ pub mod ccx_results;
 pub mod cli;
 pub mod footprint;
 pub mod output;
+pub mod stage;

@@ -1,6 +1,9 @@
 //! The arguments of `tire-static` and `tire-static calibrate`, as text (the quantities are
 //! parsed where the case is resolved).
 
+use super::Error;
+use crate::stage::{Case, Config, TireSource};
+use roadgrip_state::units::{parse_list, parse_quantity, Dimension};
 use std::path::PathBuf;
 
 /// Thesis section 3.2.3: the footprint was held on the Fuji film for 2 min.
@@ -148,4 +151,52 @@ pub struct CalibrateArgs {
     /// 300,350,400mm (default: the spec's only).
     #[arg(long, allow_hyphen_values = true)]
     pub crown_radius_grid: Option<String>,
+}
+
+impl CaseArgs {
+    /// The stage's [`Case`] of these arguments (quantities parsed to SI; their ranges are
+    /// checked by [`Case::check`]) and the output directory.
+    pub fn case(&self) -> Result<(Case, PathBuf), Error> {
+        let Some(out) = self.out.clone() else {
+            return Err(Error::Usage("--out DIR is required".into()));
+        };
+        let tire = match (&self.mesh, &self.preset, &self.tire) {
+            (Some(p), None, None) => TireSource::Mesh(p.clone()),
+            (None, Some(name), None) => TireSource::Preset(name.clone()),
+            (None, None, Some(p)) => TireSource::Spec(p.clone()),
+            _ => {
+                return Err(Error::Usage(
+                    "give exactly one of --mesh, --tire, --preset".into(),
+                ))
+            }
+        };
+        let optional = |t: &Option<String>, dim: Dimension| {
+            t.as_deref().map(|t| parse_quantity(t, dim)).transpose()
+        };
+        let case = Case {
+            tire,
+            pressure_pa: parse_quantity(&self.pressure, Dimension::Pressure)?,
+            material: self.material.clone(),
+            loading_time_s: parse_quantity(&self.loading_time, Dimension::Time)?,
+            temperature_c: parse_quantity(&self.temperature, Dimension::TemperatureC)?,
+            e_ply_pa: optional(&self.e_ply, Dimension::Pressure)?,
+            e_belt_pa: optional(&self.e_belt, Dimension::Pressure)?,
+            segments: self.segments,
+            element_size_m: optional(&self.element_size, Dimension::Length)?,
+            contact_arc_deg: self.contact_arc_deg,
+            contact_segments: self.contact_segments,
+            quiet: self.quiet,
+            lu: self.lu,
+        };
+        Ok((case, out))
+    }
+}
+
+impl RunArgs {
+    /// The stage's [`Config`] of these arguments and the output directory.
+    pub fn config(&self) -> Result<(Config, PathBuf), Error> {
+        let (case, out) = self.case.case()?;
+        let loads_n = parse_list(&self.loads, Dimension::Force)?;
+        Ok((Config { case, loads_n }, out))
+    }
 }

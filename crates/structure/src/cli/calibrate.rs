@@ -2,10 +2,9 @@
 //! surface's width and crown radius) over a grid of trials, the best match to a measured
 //! footprint, written as a calibrated spec.
 
-use super::case::{materials, options, resolve, static_spec};
-use super::report::calibration_summary;
 use super::{CalibrateArgs, Error, Mesher};
 use crate::footprint::{run_static, StaticCase};
+use crate::stage::{calibration_summary, materials, options, resolve, static_spec};
 use roadgrip_mechanics::tire::{layer_kind, TireModel};
 use roadgrip_state::atomic::create_dir;
 use roadgrip_state::provenance::ProvenanceBuilder;
@@ -29,7 +28,8 @@ pub fn calibration_score(length_err: f64, width_err: f64) -> f64 {
 pub(super) fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut prov = ProvenanceBuilder::new("tire-static calibrate", env!("CARGO_PKG_VERSION"));
-    let c = &a.case;
+    let (case, out) = a.case.case()?;
+    let c = &case;
     let load = parse_quantity(&a.load, Dimension::Force)?;
     let length = parse_quantity(&a.length, Dimension::Length)?;
     let width = parse_quantity(&a.width, Dimension::Length)?;
@@ -75,7 +75,7 @@ pub(super) fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Resul
                 .into(),
         ));
     };
-    let out = c.out.as_deref().expect("checked by resolve");
+    let out = out.as_path();
     create_dir(out)?;
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-static")?;
     let mut table = Table::new(&[

@@ -15,19 +15,16 @@
 //! it in through [`Mesher`], and without one those inputs fail with a clear message.
 
 //!
-//! Here the dispatch, the errors and the mesher the binaries hand in; `args` parses, `case`
-//! resolves the inputs, `static_run` and `calibrate` run, `report` gives their summaries.
+//! Here the dispatch, the errors and the mesher the binaries hand in; `args` parses into the
+//! stage's [`crate::stage::Config`] (the plain run, [`crate::stage::run`]) or a calibration,
+//! which `calibrate` runs.
 
 mod args;
 mod calibrate;
-mod case;
-mod report;
-mod static_run;
 
+pub use crate::stage::{DEFAULT_RUBBER, MESH_FILE};
 pub use args::{Args, CalibrateArgs, CaseArgs, Command, RunArgs, DEFAULT_LOADING_TIME};
 pub use calibrate::calibration_score;
-pub use case::DEFAULT_RUBBER;
-pub use static_run::MESH_FILE;
 
 use roadgrip_fem::sparse::DirectSolver;
 use roadgrip_state::summary::Summary;
@@ -67,9 +64,14 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
 
 /// Run with a mesher for `--tire` and `--preset`.
 pub fn run_with(args: &Args, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
-    DirectSolver::set_threads(rayon::current_num_threads());
     match &args.command {
-        Some(Command::Calibrate(c)) => calibrate::calibrate(c, mesher),
-        None => static_run::static_run(&args.run, mesher),
+        Some(Command::Calibrate(c)) => {
+            DirectSolver::set_threads(rayon::current_num_threads());
+            calibrate::calibrate(c, mesher)
+        }
+        None => {
+            let (cfg, out) = args.run.config()?;
+            crate::stage::run(&cfg, &out, mesher)
+        }
     }
 }

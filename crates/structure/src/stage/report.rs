@@ -6,7 +6,7 @@ use roadgrip_state::summary::Summary;
 use std::time::Instant;
 
 /// The rows of a footprint run: the print at the last load, the case, the solver's effort.
-pub(super) fn static_summary(
+pub(crate) fn static_summary(
     tm: &TireModel,
     res: &StaticResult,
     pressure: f64,
@@ -51,7 +51,7 @@ pub(super) fn static_summary(
 /// The rows of a calibration: the winning trial's moduli [E_ply, E_belt] and running surface
 /// [width, crown radius], its footprint [length, width] against the measured one, and its
 /// score (the larger relative error).
-pub(super) fn calibration_summary(
+pub(crate) fn calibration_summary(
     [ep, eb, tw, rc]: [f64; 4],
     [l, w]: [f64; 2],
     [length, width]: [f64; 2],

@@ -2,7 +2,8 @@
 //! preset with the command line's densities), the rubber, the case numbers checked, the cord
 //! moduli and Newton's options.
 
-use super::{CaseArgs, Error, Mesher};
+use super::{Case, TireSource};
+use crate::cli::{Error, Mesher};
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_mechanics::newton::{Options, Ordering, Tangent};
 use roadgrip_mechanics::tire::{layer_kind, TireMaterials};
@@ -10,7 +11,6 @@ use roadgrip_state::material::Material;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::tire::TireSpec;
 use roadgrip_state::tire_mesh::TireMesh;
-use roadgrip_state::units::{parse_quantity, Dimension};
 use roadgrip_state::{read_document, InputFile, StateError};
 use std::path::Path;
 
@@ -18,7 +18,7 @@ use std::path::Path;
 pub const DEFAULT_RUBBER: (f64, f64) = (1.17e6, 0.45);
 
 /// The inputs resolved: mesh, its spec (if any), rubber, case numbers.
-pub(super) struct Resolved {
+pub(crate) struct Resolved {
     pub mesh: TireMesh,
     pub spec: Option<TireSpec>,
     pub rubber: NeoHooke,
@@ -38,58 +38,19 @@ fn read_text(p: &Path) -> Result<String, StateError> {
     })
 }
 
-/// Parse and check the case of `c`, read the mesh or build it with the mesher, choose the
-/// rubber (the material file's G(t), else the spec's, else [`DEFAULT_RUBBER`]); the inputs
-/// go into `prov`.
-pub(super) fn resolve(
-    c: &CaseArgs,
+/// Check the case `c`, read the mesh or build it with the mesher, choose the rubber (the
+/// material file's G(t), else the spec's, else [`DEFAULT_RUBBER`]); the inputs go into `prov`.
+pub(crate) fn resolve(
+    c: &Case,
     mesher: Option<&dyn Mesher>,
     prov: &mut ProvenanceBuilder,
 ) -> Result<Resolved, Error> {
-    if c.out.is_none() {
-        return Err(Error::Usage("--out DIR is required".into()));
-    }
-    let pressure = parse_quantity(&c.pressure, Dimension::Pressure)?;
-    if !(pressure > 0.0 && pressure < 2.0e6) {
-        return Err(StateError::invalid(
-            "--pressure",
-            &c.pressure,
-            "the inflation pressure must lie in (0, 2 MPa)",
-        )
-        .into());
-    }
-    let loading_time = parse_quantity(&c.loading_time, Dimension::Time)?;
-    if !(loading_time > 0.0 && loading_time.is_finite()) {
-        return Err(
-            StateError::invalid("--loading-time", &c.loading_time, "must be a time > 0").into(),
-        );
-    }
-    let temperature = parse_quantity(&c.temperature, Dimension::TemperatureC)?;
-    if !(temperature > -273.15 && temperature < 500.0) {
-        return Err(StateError::invalid(
-            "--temperature",
-            &c.temperature,
-            "a tire temperature must lie above absolute zero and below 500 C",
-        )
-        .into());
-    }
-    let modulus = |s: &Option<String>, flag: &str| -> Result<Option<f64>, Error> {
-        match s {
-            None => Ok(None),
-            Some(t) => {
-                let e = parse_quantity(t, Dimension::Pressure)?;
-                if !(e > 0.0 && e.is_finite()) {
-                    return Err(StateError::invalid(flag, t, "a cord modulus must be > 0").into());
-                }
-                Ok(Some(e))
-            }
-        }
-    };
-    let e_ply = modulus(&c.e_ply, "--e-ply")?;
-    let e_belt = modulus(&c.e_belt, "--e-belt")?;
-    prov.parameter("pressure", &c.pressure)
-        .parameter("loading_time", &c.loading_time)
-        .parameter("temperature", &c.temperature);
+    c.check()?;
+    let (pressure, loading_time, temperature) = (c.pressure_pa, c.loading_time_s, c.temperature_c);
+    let (e_ply, e_belt) = (c.e_ply_pa, c.e_belt_pa);
+    prov.parameter("pressure_pa", pressure)
+        .parameter("loading_time_s", loading_time)
+        .parameter("temperature_c", temperature);
     let need = |what: &str| {
         Error::Mesher(format!(
             "{what} needs the mesher (tire-mesh) to build the mesh, which this entry point does not have: \
@@ -100,8 +61,8 @@ pub(super) fn resolve(
     if let Some(n) = c.segments {
         prov.parameter("segments", n);
     }
-    if let Some(h) = &c.element_size {
-        prov.parameter("element_size", h);
+    if let Some(h) = c.element_size_m {
+        prov.parameter("element_size_m", h);
     }
     if let Some(a) = c.contact_arc_deg {
         prov.parameter("contact_arc_deg", a);
@@ -109,15 +70,15 @@ pub(super) fn resolve(
     if let Some(n) = c.contact_segments {
         prov.parameter("contact_segments", n);
     }
-    let (mesh, spec) = match (&c.mesh, &c.preset, &c.tire) {
-        (Some(p), None, None) => {
+    let (mesh, spec) = match &c.tire {
+        TireSource::Mesh(p) => {
             let doc = read_document::<TireMesh>(p)?;
             prov.input(InputFile::hash(p)?);
             let ctx = p.display().to_string();
             doc.payload.validate(&ctx)?;
             (doc.payload, None)
         }
-        (None, Some(name), None) => {
+        TireSource::Preset(name) => {
             let m = mesher.ok_or_else(|| need("--preset"))?;
             let (spec, text) = m.preset(name).map_err(Error::Mesher)?;
             prov.input(InputFile::from_bytes(
@@ -129,7 +90,7 @@ pub(super) fn resolve(
                 Some(spec),
             )
         }
-        (None, None, Some(p)) => {
+        TireSource::Spec(p) => {
             let m = mesher.ok_or_else(|| need("--tire"))?;
             let text = read_text(p)?;
             prov.input(InputFile::hash(p)?);
@@ -138,11 +99,6 @@ pub(super) fn resolve(
                 m.mesh(&refine(spec.clone())?).map_err(Error::Mesher)?,
                 Some(spec),
             )
-        }
-        _ => {
-            return Err(Error::Usage(
-                "give exactly one of --mesh, --tire, --preset".into(),
-            ))
         }
     };
     let rubber = match (&c.material, &spec) {
@@ -169,18 +125,14 @@ pub(super) fn resolve(
 
 /// The spec with the densities the stage meshes with: its static mesh, then the command
 /// line's (checked again: they must keep the densities valid).
-pub(super) fn static_spec(mut spec: TireSpec, c: &CaseArgs) -> Result<TireSpec, Error> {
+pub(crate) fn static_spec(mut spec: TireSpec, c: &Case) -> Result<TireSpec, Error> {
     if let Some(m) = spec.static_mesh.take() {
         spec.mesh = m;
     }
     if let Some(n) = c.segments {
         spec.mesh.segments = n;
     }
-    if let Some(t) = &c.element_size {
-        let h = parse_quantity(t, Dimension::Length)?;
-        if !(h > 0.0 && h < 0.05) {
-            return Err(StateError::invalid("--element-size", t, "must lie in (0, 50 mm)").into());
-        }
+    if let Some(h) = c.element_size_m {
         spec.mesh.element_size_m = h;
     }
     if let Some(a) = c.contact_arc_deg {
@@ -194,7 +146,7 @@ pub(super) fn static_spec(mut spec: TireSpec, c: &CaseArgs) -> Result<TireSpec, 
 }
 
 /// The tire's materials with the command line's cord moduli.
-pub(super) fn materials(
+pub(crate) fn materials(
     mesh: &TireMesh,
     rubber: NeoHooke,
     e_ply: Option<f64>,
@@ -215,7 +167,7 @@ pub(super) fn materials(
 /// radial stiffness of about 200 N/mm. (The residual floor that stalled the 150 kPa runs was
 /// the linear convergence of the stabilised tangent where the tangent is indefinite;
 /// `Tangent::Auto` factorises it by LBL^T, docs/performance.md.)
-pub(super) fn options(c: &CaseArgs) -> Options {
+pub(crate) fn options(c: &Case) -> Options {
     Options {
         tolerance: 1e-4,
         ordering: Ordering::Amd,

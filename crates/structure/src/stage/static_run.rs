@@ -3,7 +3,8 @@
 
 use super::case::{materials, options, resolve};
 use super::report::static_summary;
-use super::{Error, Mesher, RunArgs};
+use super::{Config, TireSource};
+use crate::cli::{Error, Mesher};
 use crate::footprint::{node_pressures, run_static, StaticCase, StaticFailure, StaticResult};
 use crate::output::{footprint_document, footprint_table, write_curves, write_print, write_vtu};
 use roadgrip_mechanics::tire::TireModel;
@@ -11,42 +12,43 @@ use roadgrip_state::atomic::create_dir;
 use roadgrip_state::footprint::Footprint;
 use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::summary::Summary;
-use roadgrip_state::units::{parse_list, Dimension};
-use roadgrip_state::{write_document, Document, RunOutcome, StateError};
+use roadgrip_state::{write_document, Document, RunOutcome};
+use std::path::Path;
 use std::time::Instant;
 
 /// The tire mesh a run used, written beside its footprint.
 pub const MESH_FILE: &str = "tire_mesh.ron";
 
-pub(super) fn static_run(args: &RunArgs, mesher: Option<&dyn Mesher>) -> Result<Summary, Error> {
+/// The plain run of `cfg` into `out`.
+pub(crate) fn static_run(
+    cfg: &Config,
+    out: &Path,
+    mesher: Option<&dyn Mesher>,
+) -> Result<Summary, Error> {
     let started = Instant::now();
     let mut prov = ProvenanceBuilder::new("tire-static", env!("CARGO_PKG_VERSION"));
-    let c = &args.case;
-    let loads = parse_list(&args.loads, Dimension::Force)?;
-    if loads.is_empty()
-        || loads.iter().any(|&w| !(w > 0.0 && w.is_finite()))
-        || loads.windows(2).any(|w| w[1] <= w[0])
-    {
-        return Err(StateError::invalid(
-            "--loads",
-            &args.loads,
-            "expected ascending wheel loads > 0 N",
-        )
-        .into());
-    }
-    prov.parameter("loads", &args.loads);
+    cfg.check()?;
+    let c = &cfg.case;
+    let loads = cfg.loads_n.clone();
+    prov.parameter(
+        "loads_n",
+        loads
+            .iter()
+            .map(|w| w.to_string())
+            .collect::<Vec<_>>()
+            .join(","),
+    );
     let r = resolve(c, mesher, &mut prov)?;
-    let out = c.out.as_deref().expect("checked by resolve");
     create_dir(out)?;
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-static")?;
     let mats = materials(&r.mesh, r.rubber, r.e_ply, r.e_belt);
     for (l, e) in r.mesh.rebar.iter().zip(&mats.rebar_youngs_pa) {
         prov.parameter(&format!("rebar {} E (Pa)", l.name), e);
     }
-    let ctx = c
-        .mesh
-        .as_ref()
-        .map_or_else(|| "the tire mesh".to_string(), |p| p.display().to_string());
+    let ctx = match &c.tire {
+        TireSource::Mesh(p) => p.display().to_string(),
+        _ => "the tire mesh".to_string(),
+    };
     let tm = TireModel::build(&r.mesh, &mats, &ctx)?;
     let case = StaticCase {
         inflation_pa: r.pressure,
