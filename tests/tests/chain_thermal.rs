@@ -29,9 +29,9 @@ fn write_mesh(run: &std::path::Path) -> PathBuf {
     path
 }
 
-/// The thermal stage as `roadgrip run` calls it without a dissipation stage: the chain's
-/// configuration for `op` on the tire-mesh stage's file in `run`, with the prescribed
-/// rolling-loss sources C_rr F_z V split over the regions; returns the summary.
+/// The thermal stage on the chain's configuration for `op` (`stages::thermal_config`) on the
+/// tire-mesh stage's file in `run`, with the sources the chain prescribes without a
+/// dissipation stage: the rolling loss C_rr F_z V split over the regions; returns the summary.
 fn chain_heat(
     run: &std::path::Path,
     op: &Operating,

@@ -118,9 +118,16 @@ impl Args {
                 write_ct: self.write_ct.clone(),
             }
         } else if let Some(path) = &self.heightmap {
+            let is_xyz = path
+                .extension()
+                .is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
             Source::HeightMap {
                 path: path.clone(),
-                dx_m: positive_length(&self.dx, "--dx")?,
+                dx_m: if is_xyz {
+                    None
+                } else {
+                    Some(positive_length(&self.dx, "--dx")?)
+                },
             }
         } else if let Some(path) = &self.profile {
             Source::Profile { path: path.clone() }

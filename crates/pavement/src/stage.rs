@@ -32,9 +32,9 @@ pub enum Source {
         dx_m: f64,
         write_ct: Option<PathBuf>,
     },
-    /// A height map: a CSV grid of heights in mm at spacing `dx_m` (m), or ASCII XYZ (.xyz,
-    /// x y z in mm; its spacing is its own).
-    HeightMap { path: PathBuf, dx_m: f64 },
+    /// A height map: a CSV grid of heights in mm at spacing `dx_m` (m, required), or ASCII
+    /// XYZ (.xyz, x y z in mm; its spacing is its own and `dx_m` is not used).
+    HeightMap { path: PathBuf, dx_m: Option<f64> },
     /// A 2D laser profile: two columns x, z in mm.
     Profile { path: PathBuf },
     /// A CT stack: a directory of 8-bit grey slices at `voxel_m` (m), the grey thresholds
@@ -112,15 +112,23 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             g.surface
         }
         Source::HeightMap { path, dx_m } => {
-            prov.input(InputFile::hash(path)?);
             let is_xyz = path
                 .extension()
                 .is_some_and(|e| e.eq_ignore_ascii_case("xyz"));
-            let grid = if is_xyz {
-                readers::read_xyz(path)?
-            } else {
-                prov.parameter("dx_m", dx_m);
-                readers::read_csv_grid(path, *dx_m)?
+            let dx = dx_m.filter(|d| *d > 0.0 && d.is_finite());
+            if !is_xyz && dx.is_none() {
+                return Err(Error::Usage(format!(
+                    "{}: a CSV height map needs its grid spacing (--dx), a positive length",
+                    path.display()
+                )));
+            }
+            prov.input(InputFile::hash(path)?);
+            let grid = match dx.filter(|_| !is_xyz) {
+                None => readers::read_xyz(path)?,
+                Some(dx) => {
+                    prov.parameter("dx_m", dx);
+                    readers::read_csv_grid(path, dx)?
+                }
             };
             surface_from_grid(grid, format!("heightmap {}", path.display()))
         }
@@ -138,6 +146,19 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             min_hole,
             coarsen,
         } => {
+            if !(*voxel_m > 0.0 && voxel_m.is_finite()) {
+                return Err(Error::Usage(format!(
+                    "CT voxel size {} mm (--voxel): expected a positive length",
+                    mm(*voxel_m)
+                )));
+            }
+            if thresholds.0 >= thresholds.1 {
+                return Err(Error::Usage(format!(
+                    "CT thresholds {},{} (--thresholds): expected t1 < t2 (void < t1 <= mastic < \
+                     t2 <= aggregate)",
+                    thresholds.0, thresholds.1
+                )));
+            }
             prov.parameter("voxel_m", voxel_m)
                 .parameter("thresholds", format!("{},{}", thresholds.0, thresholds.1));
             for f in ct::slice_files(dir)? {
@@ -165,7 +186,6 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
 /// largest aggregate, its spacing coarser than a tenth of it or finer than 20 000 cells a
 /// side, or its specimen larger than [`MAX_VOXELS`].
 fn checked_patch(mix: &MixSpec, (lx, ly): (f64, f64), dx: f64) -> Result<Patch, Error> {
-    let mm = |v: f64| v * 1e3;
     let dmax = mix.sieves_mm[0] * 1e-3;
     if !(dx > 0.0 && lx > 0.0 && ly > 0.0) {
         return Err(Error::Usage(format!(
@@ -211,6 +231,11 @@ fn checked_patch(mix: &MixSpec, (lx, ly): (f64, f64), dx: f64) -> Result<Patch, 
         ly_m: ly,
         dx_m: dx,
     })
+}
+
+/// A length in mm for a message, without the round-off of the conversion (m to um, then mm).
+fn mm(v_m: f64) -> f64 {
+    (v_m * 1e6).round() / 1e3
 }
 
 fn surface_from_grid(g: Grid, source: String) -> Surface {

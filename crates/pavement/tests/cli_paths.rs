@@ -163,5 +163,33 @@ fn test_the_command_line_and_the_typed_config_make_the_same_surface() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("--dx") && e.contains("positive"), "{e}");
+    // so are the checks of the other sources, before any file is read
+    use roadgrip_pavement::stage::{Config, Source};
+    let refused = |source: Source| {
+        roadgrip_pavement::stage::run(&Config { source }, &d.join("bad"))
+            .unwrap_err()
+            .to_string()
+    };
+    let e = refused(Source::HeightMap {
+        path: d.join("absent.csv"),
+        dx_m: None,
+    });
+    assert!(e.contains("--dx"), "{e}");
+    let e = refused(Source::Ct {
+        dir: d.join("absent"),
+        voxel_m: 0.0,
+        thresholds: (70, 155),
+        min_hole: 4,
+        coarsen: 2,
+    });
+    assert!(e.contains("--voxel"), "{e}");
+    let e = refused(Source::Ct {
+        dir: d.join("absent"),
+        voxel_m: 1e-4,
+        thresholds: (155, 70),
+        min_hole: 4,
+        coarsen: 2,
+    });
+    assert!(e.contains("--thresholds"), "{e}");
     let _ = std::fs::remove_dir_all(&d);
 }

@@ -56,7 +56,8 @@ pub struct Provenance {
     pub program: String,
     pub program_version: String,
     pub inputs: Vec<InputFile>,
-    /// Parameters as given (name, value with unit).
+    /// Parameters (name, value): as given on the command line (the value with its unit), or
+    /// from a typed stage call as an SI number, its unit in the name (`pressure_pa`, `dx_m`).
     pub parameters: Vec<(String, String)>,
     /// Start of the run, seconds since 1970-01-01 UTC.
     pub started_unix_s: u64,

@@ -30,15 +30,20 @@ pub fn parse_region_rates(text: &str) -> Result<Vec<(String, f64)>, Error> {
     Ok(out)
 }
 
-/// Check per-region rates (W/m^3) against `mesh`: at least one, every region in the mesh,
-/// every rate finite and >= 0 (dissipation does not cool).
+/// Check per-region rates (W/m^3) against `mesh`: at least one, each region once and in the
+/// mesh, every rate finite and >= 0 (dissipation does not cool).
 pub fn check_region_rates(rates: &[(String, f64)], mesh: &TireMesh) -> Result<(), Error> {
     if rates.is_empty() {
         return Err(Error::Input(
             "--region-source: no REGION=W_PER_M3 entries given".into(),
         ));
     }
-    for (name, value) in rates {
+    for (i, (name, value)) in rates.iter().enumerate() {
+        if rates[..i].iter().any(|(n, _)| n == name) {
+            return Err(Error::Input(format!(
+                "--region-source {name}: the region is given twice"
+            )));
+        }
         if mesh.region(name).is_none() {
             return Err(Error::Input(format!(
                 "--region-source {name}: the mesh has no region \"{name}\" (it has {})",

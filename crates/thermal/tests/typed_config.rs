@@ -82,5 +82,23 @@ fn test_the_command_line_and_the_typed_config_give_the_same_temperatures() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("ambient") && e.contains("absolute zero"), "{e}");
+    // and what the command line's parsing would have caught: a value that is not finite, a
+    // region given twice
+    cfg.ambient_c = Some(15.0);
+    cfg.h = vec![roadgrip_thermal::properties::Override {
+        region: "CONTACT".into(),
+        value: f64::NAN,
+    }];
+    let e = roadgrip_thermal::stage::run(&cfg, &d.join("bad"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("--h") && e.contains("not finite"), "{e}");
+    cfg.h.clear();
+    cfg.sources = Sources::Regions(vec![("TREAD".into(), 5e4), ("TREAD".into(), 1e4)]);
+    let e = roadgrip_thermal::stage::run(&cfg, &d.join("bad"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("TREAD") && e.contains("twice"), "{e}");
+    assert!(!d.join("bad").join("temperature.ron").exists());
     let _ = std::fs::remove_dir_all(&d);
 }

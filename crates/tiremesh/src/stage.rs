@@ -30,8 +30,9 @@ pub enum Source {
     },
 }
 
-/// One run of the tire-mesh stage. The groove depth, segments and contact arc change a preset
-/// or a specification (an imported section is revolved as its `revolve` says).
+/// One run of the tire-mesh stage. The groove depth, segments, contact arc and inflation step
+/// apply to a preset or a specification (an imported section is revolved as its `revolve`
+/// says, and refuses them).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Config {
     pub source: Source,
@@ -69,10 +70,12 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             if cfg.groove_depth_m.is_some()
                 || cfg.segments.is_some()
                 || cfg.contact_arc_deg.is_some()
+                || cfg.inflation_pa.is_some()
             {
                 return Err(Error::Usage(
-                    "an imported section has no specification to wear or re-mesh: its segments \
-                     and contact arc are those of its revolve"
+                    "an imported section has no specification to wear or re-mesh, and its .inp \
+                     files get no inflation step: its segments and contact arc are those of its \
+                     revolve"
                         .into(),
                 ));
             }

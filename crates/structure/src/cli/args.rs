@@ -1,5 +1,5 @@
-//! The arguments of `tire-static` and `tire-static calibrate`, as text (the quantities are
-//! parsed where the case is resolved).
+//! The arguments of `tire-static` and `tire-static calibrate`, as text; [`CaseArgs::case`]
+//! and [`RunArgs::config`] parse them into the stage's typed [`Case`] and [`Config`].
 
 use super::Error;
 use crate::stage::{Case, Config, TireSource};

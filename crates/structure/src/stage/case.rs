@@ -1,6 +1,6 @@
-//! The case resolved from the arguments: the mesh (read, or built by the mesher from a spec or
-//! preset with the command line's densities), the rubber, the case numbers checked, the cord
-//! moduli and Newton's options.
+//! The [`Case`] resolved: the mesh (read, or built by the mesher from a spec or preset with the
+//! case's densities), the rubber, the case numbers checked, the cord moduli and Newton's
+//! options.
 
 use super::{Case, TireSource};
 use crate::cli::{Error, Mesher};
@@ -123,8 +123,8 @@ pub(crate) fn resolve(
     })
 }
 
-/// The spec with the densities the stage meshes with: its static mesh, then the command
-/// line's (checked again: they must keep the densities valid).
+/// The spec with the densities the stage meshes with: its static mesh, then the case's
+/// (checked again: they must keep the densities valid).
 pub(crate) fn static_spec(mut spec: TireSpec, c: &Case) -> Result<TireSpec, Error> {
     if let Some(m) = spec.static_mesh.take() {
         spec.mesh = m;
@@ -133,6 +133,14 @@ pub(crate) fn static_spec(mut spec: TireSpec, c: &Case) -> Result<TireSpec, Erro
         spec.mesh.segments = n;
     }
     if let Some(h) = c.element_size_m {
+        if !(h > 0.0 && h < 0.05) {
+            return Err(StateError::invalid(
+                "--element-size",
+                format!("{} mm", (h * 1e6).round() / 1e3),
+                "must lie in (0, 50 mm)",
+            )
+            .into());
+        }
         spec.mesh.element_size_m = h;
     }
     if let Some(a) = c.contact_arc_deg {
@@ -141,11 +149,11 @@ pub(crate) fn static_spec(mut spec: TireSpec, c: &Case) -> Result<TireSpec, Erro
     if c.contact_segments.is_some() {
         spec.mesh.contact_segments = c.contact_segments;
     }
-    spec.validate("the tire with the command line's mesh densities applied")?;
+    spec.validate("the tire with the case's mesh densities (--segments, --element-size, --contact-arc-deg, --contact-segments) applied")?;
     Ok(spec)
 }
 
-/// The tire's materials with the command line's cord moduli.
+/// The tire's materials with the case's cord moduli.
 pub(crate) fn materials(
     mesh: &TireMesh,
     rubber: NeoHooke,

@@ -77,7 +77,9 @@ impl Case {
         }
     }
 
-    /// Refuse a physically impossible case; errors name the command line's flag.
+    /// Refuse a physically impossible case; errors name the command line's flag. (The mesh
+    /// densities are checked where a spec is meshed with them, `static_spec`: a
+    /// prebuilt mesh ignores them.)
     pub fn check(&self) -> Result<(), Error> {
         let bad = |flag: &str, value: String, problem: &str| -> Error {
             StateError::invalid(flag, value, problem).into()
@@ -107,13 +109,6 @@ impl Case {
             if let Some(e) = e.filter(|e| !(*e > 0.0 && e.is_finite())) {
                 return Err(bad(flag, format!("{e} Pa"), "a cord modulus must be > 0"));
             }
-        }
-        if let Some(h) = self.element_size_m.filter(|h| !(*h > 0.0 && *h < 0.05)) {
-            return Err(bad(
-                "--element-size",
-                format!("{} mm", h * 1e3),
-                "must lie in (0, 50 mm)",
-            ));
         }
         Ok(())
     }

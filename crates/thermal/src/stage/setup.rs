@@ -91,6 +91,14 @@ pub fn setup(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Setup, Error>
         None => None,
     };
     let material_path = cfg.material.as_ref().map(|p| p.display().to_string());
+    for (list, what) in [(&cfg.k, "--k"), (&cfg.rho_c, "--rho-c"), (&cfg.h, "--h")] {
+        if let Some(o) = list.iter().find(|o| !o.value.is_finite()) {
+            return Err(Error::Input(format!(
+                "{what} {}={}: the value is not finite",
+                o.region, o.value
+            )));
+        }
+    }
     let (props, mut warnings) = properties::resolve(
         &mesh,
         &table,
