@@ -112,5 +112,10 @@ fn test_unknown_preset_missing_file_and_wrong_state_are_refused_with_the_name() 
     std::fs::write(&f, "(schema: \"roadgrip.hydro\", version: 1)").unwrap();
     let fs = f.display().to_string();
     refused("mesh", &["--mesh", &fs], &[&fs]);
+    refused(
+        "mesh-densities",
+        &["--mesh", &fs, "--segments", "72"],
+        &[&fs, "prebuilt mesh", "--segments"],
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }

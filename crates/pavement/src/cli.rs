@@ -78,18 +78,6 @@ pub fn parse_size(text: &str) -> Result<(f64, f64), StateError> {
     }
 }
 
-fn positive_length(text: &str, what: &str) -> Result<f64, StateError> {
-    let v = parse_quantity(text, Dimension::Length)?;
-    if v > 0.0 {
-        Ok(v)
-    } else {
-        Err(StateError::Quantity {
-            text: text.into(),
-            problem: format!("{what} must be a positive length"),
-        })
-    }
-}
-
 fn parse_thresholds(text: &str) -> Result<(u8, u8), StateError> {
     let v: Vec<Option<u8>> = text.split(',').map(|t| t.trim().parse().ok()).collect();
     match v[..] {
@@ -114,7 +102,7 @@ impl Args {
                 mix: mix.clone(),
                 seed: self.seed,
                 size_m: parse_size(&self.size)?,
-                dx_m: positive_length(&self.dx, "--dx")?,
+                dx_m: parse_quantity(&self.dx, Dimension::Length)?,
                 write_ct: self.write_ct.clone(),
             }
         } else if let Some(path) = &self.heightmap {
@@ -126,7 +114,7 @@ impl Args {
                 dx_m: if is_xyz {
                     None
                 } else {
-                    Some(positive_length(&self.dx, "--dx")?)
+                    Some(parse_quantity(&self.dx, Dimension::Length)?)
                 },
             }
         } else if let Some(path) = &self.profile {
@@ -137,7 +125,7 @@ impl Args {
             })?;
             Source::Ct {
                 dir: dir.clone(),
-                voxel_m: positive_length(voxel, "--voxel")?,
+                voxel_m: parse_quantity(voxel, Dimension::Length)?,
                 thresholds: parse_thresholds(&self.thresholds)?,
                 min_hole: self.min_hole,
                 coarsen: self.coarsen,

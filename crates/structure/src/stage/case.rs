@@ -72,6 +72,17 @@ pub(crate) fn resolve(
     }
     let (mesh, spec) = match &c.tire {
         TireSource::Mesh(p) => {
+            if c.segments.is_some()
+                || c.element_size_m.is_some()
+                || c.contact_arc_deg.is_some()
+                || c.contact_segments.is_some()
+            {
+                return Err(Error::Usage(format!(
+                    "{}: a prebuilt mesh keeps its own densities; --segments, --element-size, \
+                     --contact-arc-deg and --contact-segments mesh a --tire or --preset",
+                    p.display()
+                )));
+            }
             let doc = read_document::<TireMesh>(p)?;
             prov.input(InputFile::hash(p)?);
             let ctx = p.display().to_string();
