@@ -34,3 +34,15 @@ pub fn coarse_piarc_footprint(dir: &Path, material: &Path, load_n: f64) -> PathB
     run(&cfg, &fp_dir, Some(&roadgrip_chain::TireMesher)).expect("tire-static on the coarse PIARC");
     fp_dir
 }
+
+/// The prony-fit stage on the embedded synthetic DSR set, as `roadgrip run` calls it (shear,
+/// T_ref 30 C), into `dir`; returns the path of its `material.ron`.
+pub fn embedded_material(dir: &Path) -> PathBuf {
+    use roadgrip_prony::csv_input::ModulusKind;
+    use roadgrip_prony::stage::{run, Config, Data};
+    let mut cfg = Config::new(Data::Embedded);
+    cfg.modulus = Some(ModulusKind::Shear);
+    cfg.fit.t_ref_c = Some(30.0);
+    run(&cfg, dir).expect("prony-fit on the embedded set");
+    dir.join("material.ron")
+}

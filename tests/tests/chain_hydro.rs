@@ -130,9 +130,7 @@ fn test_chain_hydro_rigid_tire_reads_a_footprint_state_file() {
 fn test_chain_hydroplane_tire_couples_the_fe_footprint_through_state_files() {
     use clap::Parser;
     let dir = scratch("hydro-tire");
-    let mat_dir = dir.join("prony-fit");
-    roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &mat_dir).unwrap();
-    let material = mat_dir.join("material.ron");
+    let material = roadgrip_chain_tests::embedded_material(&dir.join("prony-fit"));
     let fp = roadgrip_chain_tests::coarse_piarc_footprint(&dir, &material, 4000.0);
     let out = dir.join("hydroplane-tire");
     // the command line as the tests outside the repo drive it, coarse and short

@@ -9,8 +9,11 @@ use roadgrip_state::{read_document, Document};
 #[test]
 fn test_chain_prony_material_is_read_back_by_a_later_stage() {
     let dir = scratch("prony");
-    let summary = roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &dir).unwrap();
-    assert_eq!(summary.get("t_ref"), Some("30"));
+    let summary = std::fs::read_to_string(
+        roadgrip_chain_tests::embedded_material(&dir).with_file_name("summary.csv"),
+    )
+    .unwrap();
+    assert!(summary.lines().any(|l| l == "t_ref,30,C"), "{summary}");
 
     // A later stage opens the file by path only.
     let doc: Document<Material> = read_document(&dir.join("material.ron")).unwrap();

@@ -25,9 +25,8 @@ const MU: f64 = 1.0;
 fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     let dir = roadgrip_chain_tests::scratch("rolling");
     // the rubber of the embedded PIARC data
-    let mat_dir = dir.join("prony-fit");
-    roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &mat_dir).unwrap();
-    let fp_dir = coarse_piarc_footprint(&dir, &mat_dir.join("material.ron"), LOAD_N);
+    let material = roadgrip_chain_tests::embedded_material(&dir.join("prony-fit"));
+    let fp_dir = coarse_piarc_footprint(&dir, &material, LOAD_N);
     let footprint = read_document::<Footprint>(&fp_dir.join("footprint.ron"))
         .unwrap()
         .payload;
@@ -35,7 +34,7 @@ fn test_chain_rolling_piarc_rolls_free_and_brakes_through_state_files() {
     let out = dir.join("tire-roll");
     let mut cfg = Config::new(
         fp_dir.join("footprint.ron"),
-        mat_dir.join("material.ron"),
+        material.clone(),
         70.0 / 3.6,
         MU,
     );
@@ -318,9 +317,8 @@ fn dissipate_and_heat(dir: &Path, rolling: &Path, rolling_mesh: &Path, point: &P
 fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass() {
     let dir = roadgrip_chain_tests::scratch("loop");
     // the embedded PIARC rubber with its WLF switched off (c1 = 0: a_T = 1 at any temperature)
-    let fitted = dir.join("prony-fit");
-    roadgrip_prony::stage::run_scenario(None, "shear", 30.0, &fitted).unwrap();
-    let mut doc = read_document::<Material>(&fitted.join("material.ron")).unwrap();
+    let fitted = roadgrip_chain_tests::embedded_material(&dir.join("prony-fit"));
+    let mut doc = read_document::<Material>(&fitted).unwrap();
     doc.payload.wlf.c1 = 0.0;
     let material = dir.join("material.ron");
     write_document(&material, &doc).unwrap();

@@ -158,3 +158,75 @@ fn test_the_command_line_and_the_typed_config_give_the_same_footprint() {
     assert!(e.contains("--loads") && e.contains("ascending"), "{e}");
     assert!(!dir.join("bad").exists());
 }
+
+/// One tire, one footprint (issue 13): a static print's rubber is its compound's relaxed
+/// modulus g_inf, whichever path gives it. A tire without a material file (the spec's or the
+/// default rubber, both g_inf of thesis Table 2.1) and the same tire with prony-fit's
+/// material of the embedded rheometer set (as `roadgrip run` chains it), at 20 C and at 60 C,
+/// print the same to 0.2 % (the fit's g_inf is within 0.1 % of the table's); before the rule,
+/// the material path used G(120 s, 20 C) = 1.9 MPa (the PIARC print 6 % shorter).
+#[test]
+fn test_one_tire_prints_one_footprint_with_or_without_its_material() {
+    use roadgrip_state::material::TABLE_2_1_G_INF_PA;
+    use roadgrip_structure::stage::{Case, Config, TireSource, DEFAULT_RUBBER};
+    let dir = roadgrip_chain_tests::scratch("structure-one-rule");
+    // the preset's and the default rubber are Table 2.1's g_inf
+    let (spec, _) = roadgrip_tiremesh::presets::preset("piarc-165r15").unwrap();
+    assert_eq!(spec.rubber.shear_modulus_pa, TABLE_2_1_G_INF_PA);
+    assert_eq!(DEFAULT_RUBBER.0, TABLE_2_1_G_INF_PA);
+    let material = roadgrip_chain_tests::embedded_material(&dir.join("prony-fit"));
+    let mesh_path = dir.join("tire_mesh.ron");
+    write_document(
+        &mesh_path,
+        &Document::new(
+            ToyTire {
+                n_theta: 24,
+                ..ToyTire::default()
+            }
+            .mesh(),
+            ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed),
+        ),
+    )
+    .unwrap();
+    let print = |name: &str, material: Option<&std::path::Path>, temperature_c: f64| {
+        let mut case = Case::new(TireSource::Mesh(mesh_path.clone()));
+        case.pressure_pa = 150e3;
+        case.material = material.map(|p| p.to_path_buf());
+        case.temperature_c = temperature_c;
+        case.quiet = true;
+        let cfg = Config {
+            case,
+            loads_n: vec![300.0],
+        };
+        let out = dir.join(name);
+        roadgrip_structure::stage::run(&cfg, &out, None).unwrap();
+        read_document::<Footprint>(&out.join("footprint.ron"))
+            .unwrap()
+            .payload
+    };
+    let bare = print("bare", None, 20.0);
+    let g_inf = read_document::<roadgrip_state::material::Material>(&material)
+        .unwrap()
+        .payload
+        .g_inf_pa;
+    assert_eq!(bare.rubber_shear_modulus_pa, TABLE_2_1_G_INF_PA);
+    for (name, t) in [("material-20c", 20.0), ("material-60c", 60.0)] {
+        let f = print(name, Some(&material), t);
+        assert_eq!(f.rubber_shear_modulus_pa, g_inf, "{name}");
+        assert_eq!(f.temperature_c, t, "{name}");
+        for (what, a, b) in [
+            (
+                "deflection",
+                f.result.deflection_m,
+                bare.result.deflection_m,
+            ),
+            ("area", f.result.area_m2, bare.result.area_m2),
+            ("length", f.result.length_m, bare.result.length_m),
+        ] {
+            assert!(
+                (a / b - 1.0).abs() < 2e-3,
+                "{name}: {what} {a} with the material, {b} without"
+            );
+        }
+    }
+}

@@ -83,11 +83,6 @@ fn test_impossible_loads_pressure_and_mesh_densities_are_refused_before_any_work
         &["--element-size"],
     );
     refused(
-        "hold",
-        &with(&["--loading-time", "-5s"]),
-        &["--loading-time", "> 0"],
-    );
-    refused(
         "absolute-zero",
         &with(&["--temperature", "-300C"]),
         &["-300C"],

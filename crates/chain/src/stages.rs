@@ -6,7 +6,6 @@
 use crate::layout::{Upstream, FOOTPRINT, HEAT_SOURCE, MATERIAL, ROLLING, SURFACE, TIRE_MESH};
 use crate::mesher::TireMesher;
 use roadgrip_state::operating::Operating;
-use roadgrip_state::provenance::ProvenanceBuilder;
 use roadgrip_state::scenario::Scenario;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::tire_mesh::TireMesh;
@@ -366,8 +365,20 @@ fn scenario_tire(tire: &str) -> ScenarioTire<'_> {
 
 /// Stage 1: the scenario's rheometer data (or the embedded synthetic DSR set) -> material.ron.
 fn prony_fit(call: &StageCall) -> StageResult {
+    use roadgrip_prony::csv_input::ModulusKind;
+    use roadgrip_prony::stage::{run, Config, Data};
     let s = call.scenario;
-    roadgrip_prony::stage::run_scenario(s.rheology.as_deref(), &s.modulus, s.t_ref_c, &call.dir)
+    let mut cfg = Config::new(s.rheology.clone().map_or(Data::Embedded, Data::File));
+    // the scenario's check admits only these two
+    cfg.modulus = Some(if s.modulus == "tensile" {
+        ModulusKind::Tensile
+    } else {
+        ModulusKind::Shear
+    });
+    cfg.fit.t_ref_c = Some(s.t_ref_c);
+    cfg.plots = call.plots;
+    run(&cfg, &call.dir)
+        .map(|o| o.summary)
         .map_err(|e| e.to_string())
 }
 
@@ -577,18 +588,8 @@ fn tire_roll_transient(call: &StageCall) -> StageResult {
 
 /// Stage 6: the empirical hydroplaning speeds at the scenario's inflation pressure.
 fn hydroplane(call: &StageCall) -> StageResult {
-    let mut prov = ProvenanceBuilder::new("roadgrip: hydroplane", env!("CARGO_PKG_VERSION"));
-    prov.parameter("inflation_pa", call.scenario.operating.inflation_pa);
-    let inputs = roadgrip_hydro::empirical::Inputs {
-        pressure_pa: call.scenario.operating.inflation_pa,
-        water_depth_m: None,
-        mtd_m: None,
-        tread_depth_m: None,
-        footprint_aspect: None,
-        spin_down_pct: 10.0,
-        wambold_k: None,
-    };
-    roadgrip_hydro::cli::empirical_to_dir(&inputs, &call.dir, &prov).map_err(|e| e.to_string())
+    let cfg = roadgrip_hydro::stage::Config::new(call.scenario.operating.inflation_pa);
+    roadgrip_hydro::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
 /// The deforming tire's water film in the chain: 7 mm of water (the case), 4 mm cells,

@@ -62,7 +62,7 @@ fn toy_footprint(scale: f64, load_n: f64) -> (Footprint, TireMesh) {
         contact,
         case.inflation_pa,
         &mats,
-        (120.0, 20.0),
+        20.0,
         "tire_mesh.ron",
     );
     (fp, mesh)

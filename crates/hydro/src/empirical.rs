@@ -149,6 +149,22 @@ pub struct Inputs {
     pub wambold_k: Option<[f64; 5]>,
 }
 
+impl Inputs {
+    /// At `pressure_pa` only: a flooded surface, the thesis' 10 % spin-down, no texture,
+    /// tread, footprint or Wambold coefficients given.
+    pub fn new(pressure_pa: f64) -> Self {
+        Inputs {
+            pressure_pa,
+            water_depth_m: None,
+            mtd_m: None,
+            tread_depth_m: None,
+            footprint_aspect: None,
+            spin_down_pct: 10.0,
+            wambold_k: None,
+        }
+    }
+}
+
 /// One model evaluated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Prediction {
@@ -217,6 +233,15 @@ impl Inputs {
             return Err(crate::Error::input(
                 "--spin-down",
                 "is a percentage of the free-rolling wheel speed, at most 100",
+            ));
+        }
+        if self
+            .wambold_k
+            .is_some_and(|k| k.iter().any(|k| !k.is_finite()))
+        {
+            return Err(crate::Error::input(
+                "--wambold-k",
+                "expected five finite numbers k1,k2,k3,k4,k5",
             ));
         }
         Ok(())

@@ -25,6 +25,7 @@ pub mod memory;
 pub mod plic;
 pub mod rigid_tire;
 pub mod runner;
+pub mod stage;
 pub mod still_water;
 pub mod synthetic_footprint;
 pub mod tire_body;

@@ -158,7 +158,6 @@ impl FlattenedTorus {
             contact_penalty_pa_m: 0.0,
             contact_smoothing_m: 0.0,
             mesh_file: None,
-            loading_time_s: 120.0,
             temperature_c: 20.0,
             inflated_radius_m: self.outer_radius,
             result: point.clone(),

@@ -13,6 +13,7 @@ pub mod assembly;
 pub mod contact;
 pub mod contact_edge;
 pub mod explicit;
+pub mod krylov;
 pub mod load_path;
 pub mod membrane_forces;
 pub mod meshgen;

@@ -10,8 +10,11 @@
 //! tolerance x the force scale of the assembly (the largest seen in the solve), or at the
 //! round-off floor. The tangent goes to Cholesky where it is symmetric (with Bunch-Kaufman
 //! LBL^T or the stabilised tangent where that is not positive definite, [`Tangent`]) and to
-//! LU where it is not (follower pressure, friction in slip).
+//! LU where it is not (follower pressure, friction in slip). Before it factorises, the last
+//! factorisation is tried as the preconditioner of GMRES on the new tangent
+//! ([`Options::reuse_factor`]): a factorisation is kept while it still converges.
 
+use crate::krylov::gmres;
 use roadgrip_fem::sparse::{
     CscMatrix, DirectSolver, Factorisation, FillOrdering, SolverError, SparsityPattern,
 };
@@ -25,6 +28,17 @@ const GROWTH: f64 = 4.0;
 
 /// Consecutive rises of |R| after which a solve counts as diverging.
 const MAX_RISES: usize = 4;
+
+/// A correction from an earlier factorisation ([`Options::reuse_factor`]): GMRES on the
+/// current tangent, preconditioned by the factor, must reach |K du + R| <= this x |R| (an
+/// inexact Newton step: where R is near-linear the residual still falls some 30 times per
+/// iteration; the convergence test stays on R itself). On the PIARC footprint 3e-2 took 7
+/// factorisations, 1e-2 took 11 and 1e-4 took 14 (of 24 without reuse); 5e-2 was too loose,
+/// its load step diverged and was cut back (docs/performance.md) ...
+const REUSE_TOLERANCE: f64 = 3e-2;
+/// ... within this many products with the tangent (each costs one triangular solve, about a
+/// fiftieth of a factorisation of the PIARC tire); otherwise the tangent is factorised anew.
+const REUSE_PRODUCTS: usize = 20;
 
 /// Which tangent a problem assembles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -88,6 +102,13 @@ pub struct Options {
     /// First increment of the load factor (fraction of a step; [`crate::load_path`]).
     pub initial_increment: f64,
     pub min_increment: f64,
+    /// Before factorising a tangent, try the last factorisation as the preconditioner of
+    /// GMRES on it (a Newton correction to [`REUSE_TOLERANCE`] at a fraction of the cost
+    /// while the tangent has changed little); factorise only where that does not converge in
+    /// [`REUSE_PRODUCTS`] products. Off by default: the inexact corrections give up Newton's
+    /// quadratic rate, which the verification tests and the rolling stage's continuation
+    /// rely on; the static stage turns it on.
+    pub reuse_factor: bool,
     /// Report each iteration's |R| and the tangent's fallbacks on stderr.
     pub verbose: bool,
 }
@@ -101,6 +122,7 @@ impl Default for Options {
             tolerance: 1e-6,
             initial_increment: 1.0,
             min_increment: 1e-3,
+            reuse_factor: false,
             verbose: false,
         }
     }
@@ -115,6 +137,11 @@ pub struct Timing {
     pub factor_s: f64,
     pub solve_s: f64,
     pub analyse_s: f64,
+    /// Corrections from an earlier factorisation ([`Options::reuse_factor`]), their products
+    /// with the tangent, and the attempts that did not converge (a factorisation followed).
+    pub reuses: usize,
+    pub reuse_products: usize,
+    pub reuse_failures: usize,
 }
 
 /// A nonlinear problem R(u) = 0 for [`Newton::solve`].
@@ -345,6 +372,9 @@ impl Newton {
             *d = -v;
         }
         self.constrain(p, u, fixed, du);
+        if self.options.reuse_factor && self.linear.is_factored() && self.reuse(du) {
+            return Ok(true);
+        }
         let t = Instant::now();
         let mut factored = self.linear.factor(&self.k);
         self.timing.factor_s += t.elapsed().as_secs_f64();
@@ -407,6 +437,46 @@ impl Newton {
         self.linear.solve(du);
         self.timing.solve_s += t.elapsed().as_secs_f64();
         Ok(true)
+    }
+
+    /// K du = rhs (`du` holds rhs on entry) by GMRES preconditioned with the last
+    /// factorisation; true if it converged (then `du` is the solution), otherwise `du` holds
+    /// rhs again.
+    fn reuse(&mut self, du: &mut [f64]) -> bool {
+        let rhs = du.to_vec();
+        let t = Instant::now();
+        let (k, linear) = (&self.k, &self.linear);
+        let report = gmres(
+            &rhs,
+            du,
+            |v, out| k.mul_vec(v, out),
+            |v, out| {
+                out.copy_from_slice(v);
+                linear.solve(out);
+            },
+            REUSE_TOLERANCE,
+            REUSE_PRODUCTS,
+            REUSE_PRODUCTS,
+        );
+        self.timing.solve_s += t.elapsed().as_secs_f64();
+        self.timing.reuse_products += report.iterations;
+        let usable = report.converged && du.iter().all(|v| v.is_finite());
+        if self.options.verbose {
+            eprintln!(
+                "  {} factorisation: GMRES {} products to {:.1e}{}",
+                if usable { "earlier" } else { "stale" },
+                report.iterations,
+                report.relative_residual,
+                if usable { "" } else { ", factorising" }
+            );
+        }
+        if usable {
+            self.timing.reuses += 1;
+        } else {
+            self.timing.reuse_failures += 1;
+            du.copy_from_slice(&rhs);
+        }
+        usable
     }
 
     /// Move the prescribed dofs to their values in K du = rhs (unit-scaled rows), after the
@@ -534,5 +604,139 @@ mod tests {
                 "{tangent:?}: {rel:?}"
             );
         }
+    }
+
+    /// A chain of m hardening springs k_i s + c s^3 from a wall, the free end loaded by F:
+    /// each spring carries F, so each stretch solves k_i s + c s^3 = F.
+    struct Chain {
+        pattern: Arc<SparsityPattern>,
+        k: Vec<f64>,
+        c: f64,
+        f: f64,
+        fixed: Vec<(usize, f64)>,
+    }
+
+    impl Chain {
+        fn new(m: usize, f: f64) -> Self {
+            let pairs: Vec<[u32; 2]> = (0..m as u32 - 1).map(|i| [i, i + 1]).collect();
+            Chain {
+                pattern: Arc::new(SparsityPattern::from_elements(
+                    m,
+                    3,
+                    pairs.iter().map(|p| &p[..]),
+                )),
+                k: (0..m)
+                    .map(|i| 1.0e3 * (1.0 + i as f64 / m as f64))
+                    .collect(),
+                c: 1.0e7,
+                f,
+                // node i moves along its first dof only
+                fixed: (0..m)
+                    .flat_map(|i| [(3 * i + 1, 0.0), (3 * i + 2, 0.0)])
+                    .collect(),
+            }
+        }
+    }
+
+    impl Problem for Chain {
+        fn residual_and_tangent(
+            &mut self,
+            u: &[f64],
+            _kind: TangentKind,
+            r: &mut [f64],
+            mut k: Option<&mut CscMatrix>,
+        ) -> Result<f64, Vec<usize>> {
+            let m = self.k.len();
+            r.iter_mut().for_each(|v| *v = 0.0);
+            if let Some(k) = k.as_deref_mut() {
+                k.fill_zero();
+            }
+            let mut scale = self.f.abs();
+            for i in 0..m {
+                let (a, b) = (if i > 0 { Some(3 * (i - 1)) } else { None }, 3 * i);
+                let s = u[b] - a.map_or(0.0, |a| u[a]);
+                let force = self.k[i] * s + self.c * s.powi(3);
+                let stiff = self.k[i] + 3.0 * self.c * s * s;
+                scale += force.abs();
+                r[b] += force;
+                if let Some(a) = a {
+                    r[a] -= force;
+                }
+                if let Some(k) = k.as_deref_mut() {
+                    let mut add = |i: usize, j: usize, v: f64| {
+                        let p = k.pattern.position(i, j).unwrap();
+                        k.values[p] += v;
+                    };
+                    add(b, b, stiff);
+                    if let Some(a) = a {
+                        add(a, a, stiff);
+                        add(a, b, -stiff);
+                        add(b, a, -stiff);
+                    }
+                }
+            }
+            r[3 * (m - 1)] -= self.f;
+            for &(d, _) in &self.fixed {
+                r[d] = u[d];
+                if let Some(k) = k.as_deref_mut() {
+                    let p = k.pattern.position(d, d).unwrap();
+                    k.values[p] = 1.0;
+                }
+            }
+            Ok(scale)
+        }
+
+        fn prescribed(&self) -> &[(usize, f64)] {
+            &self.fixed
+        }
+    }
+
+    #[test]
+    fn test_newton_reusing_an_earlier_factorisation_reaches_the_closed_form_with_fewer_factorisations(
+    ) {
+        let (m, f) = (40, 50.0);
+        let mut runs = Vec::new();
+        for reuse_factor in [false, true] {
+            let mut p = Chain::new(m, f);
+            let options = Options {
+                tangent: Tangent::Symmetric,
+                tolerance: 1e-10,
+                max_iterations: 40,
+                reuse_factor,
+                ..Options::default()
+            };
+            let coords = vec![[0.0; 3]; m];
+            let mut newton = Newton::new(&p.pattern.clone(), &coords, options).unwrap();
+            let mut u = vec![0.0; 3 * m];
+            let hist = newton.solve(&mut p, &mut u).unwrap().unwrap();
+            // each stretch against k_i s + c s^3 = F solved by bisection
+            let mut x = 0.0;
+            for i in 0..m {
+                let (mut lo, mut hi) = (0.0, 1.0);
+                for _ in 0..200 {
+                    let s = 0.5 * (lo + hi);
+                    if p.k[i] * s + p.c * s.powi(3) > f {
+                        hi = s;
+                    } else {
+                        lo = s;
+                    }
+                }
+                x += 0.5 * (lo + hi);
+                let err = (u[3 * i] - x).abs() / x;
+                assert!(err < 1e-8, "reuse {reuse_factor}: node {i} off by {err:e}");
+            }
+            runs.push((hist.len(), newton.timing));
+        }
+        let (iterations, plain) = runs[0];
+        let (_, reused) = runs[1];
+        // without reuse: one factorisation per correction
+        assert_eq!(plain.factorisations, iterations - 1);
+        assert_eq!(plain.reuses, 0);
+        // with reuse: only the first correction factorises, the rest come from GMRES on it
+        assert!(reused.reuses > 0, "{reused:?}");
+        assert!(
+            reused.factorisations < plain.factorisations,
+            "{reused:?} against {plain:?}"
+        );
     }
 }

@@ -99,7 +99,7 @@ fn bench(dir: &std::path::Path, name: &str, text: &str, header_rows: usize, what
         )
         .expect("parse");
         isotherms = reading.isotherms.len();
-        let opts = args.stage_options().expect("options");
+        let opts = args.config().expect("options");
         let f = fit(name, reading.isotherms, &opts.fit).expect("fit");
         let m = material(&f, "tread", 0.45, false);
         let bytes =

@@ -7,15 +7,12 @@
 use crate::csv_input::ModulusKind;
 use crate::error::Error;
 use crate::fit::{FitOptions, GInf, Method};
-use crate::outputs::POISSON_TABLE_3_1;
-use crate::stage::{run_stage, Input, Outcome, StageOptions};
+use crate::stage::{self, Config, Data, Outcome};
 use crate::synth::{synthetic_csv, SynthArgs};
 use crate::synth_dma::{dma_csv, SynthDmaArgs};
-use crate::wlf_fit::C2_RANGE_K;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::table::uncommented_lines;
 use roadgrip_state::units::{parse_quantity, Dimension};
-use roadgrip_state::StateError;
 use std::path::{Path, PathBuf};
 
 /// Fit a Prony series with WLF shift to rheometer isotherms.
@@ -92,165 +89,59 @@ fn temperature(option: &str, text: &str) -> Result<f64, Error> {
     parse_quantity(text, Dimension::TemperatureC).map_err(|e| Error::option(option, e.to_string()))
 }
 
-/// `--wlf-c2`: a temperature difference in K (`60`, `60K`) inside the physical range.
+/// `--wlf-c2`: a temperature difference in K (`60`, `60K`); its range is checked by the
+/// stage.
 fn wlf_c2(text: &str) -> Result<f64, Error> {
     let t = text.trim();
-    let v: f64 = t
-        .strip_suffix('K')
+    t.strip_suffix('K')
         .unwrap_or(t)
         .trim()
         .parse()
-        .map_err(|_| Error::option("--wlf-c2", format!("not a number of kelvin: \"{text}\"")))?;
-    let (lo, hi) = C2_RANGE_K;
-    if !(lo..=hi).contains(&v) {
-        return Err(Error::option(
-            "--wlf-c2",
-            format!("must lie in the physical range {lo} .. {hi} K, found {v}"),
-        ));
-    }
-    Ok(v)
+        .map_err(|_| Error::option("--wlf-c2", format!("not a number of kelvin: \"{text}\"")))
 }
 
 impl Args {
-    /// Stage options from the command line; impossible values are refused here.
-    pub fn stage_options(&self) -> Result<StageOptions, Error> {
-        let poisson = self.poisson.unwrap_or(POISSON_TABLE_3_1);
-        if !(-1.0 < poisson && poisson < 0.5) {
-            return Err(Error::option(
-                "--poisson",
-                format!("must lie in (-1, 0.5), found {poisson}"),
-            ));
-        }
-        if self.terms == 0 || self.terms > 40 {
-            return Err(Error::option(
-                "--terms",
-                format!("must be 1 .. 40, found {}", self.terms),
-            ));
-        }
-        if let Some(n) = self.max_terms {
-            if n == 0 || n > 40 {
-                return Err(Error::option(
-                    "--max-terms",
-                    format!("must be 1 .. 40, found {n}"),
-                ));
-            }
-            if self.method == Method::Staged && self.terms > n {
-                return Err(Error::option(
-                    "--max-terms",
-                    format!("{n} is below --terms {} of the staged method", self.terms),
-                ));
-            }
-        }
-        let wlf_c2_k = self.wlf_c2.as_deref().map(wlf_c2).transpose()?;
+    /// The stage's typed [`Config`] from the command line (the stage checks the values).
+    pub fn config(&self) -> Result<Config, Error> {
+        let Some(input) = &self.input else {
+            return Err(Error::option("INPUT", "required"));
+        };
         let g_inf = if self.g_inf.trim() == "regression" {
             GInf::Regression
         } else {
             let v = parse_quantity(&self.g_inf, Dimension::Pressure)
                 .map_err(|e| Error::option("--g-inf", format!("{e}; or \"regression\"")))?;
-            if v < 0.0 {
-                return Err(Error::option("--g-inf", "must be >= 0 Pa"));
-            }
             GInf::Fixed(v)
         };
-        let tol = temperature("--temp-tol", &self.temp_tol)?;
-        if tol.is_nan() || tol < 0.0 {
-            return Err(Error::option("--temp-tol", "must be >= 0 K"));
-        }
-        let t_ref_c = self
-            .tref
-            .as_deref()
-            .map(|t| temperature("--tref", t))
-            .transpose()?;
-        let max_temp_c = self
-            .max_temp
-            .as_deref()
-            .map(|t| temperature("--max-temp", t))
-            .transpose()?;
-        let mut parameters = vec![
-            ("method".to_string(), self.method.name().to_string()),
-            ("poisson".into(), poisson.to_string()),
-            ("g_inf".into(), self.g_inf.clone()),
-        ];
-        if let Some(m) = self.modulus {
-            parameters.push(("modulus".into(), format!("{m:?}").to_lowercase()));
-        }
-        if self.method == Method::Staged {
-            parameters.push(("terms".into(), self.terms.to_string()));
-        }
-        if let Some(t) = &self.tref {
-            parameters.push(("tref".into(), t.clone()));
-        }
-        if let Some(t) = &self.max_temp {
-            parameters.push(("max_temp".into(), t.clone()));
-        }
-        if let Some(n) = self.max_terms {
-            parameters.push(("max_terms".into(), n.to_string()));
-        }
-        if let Some(c2) = &self.wlf_c2 {
-            parameters.push(("wlf_c2".into(), c2.clone()));
-        }
-        Ok(StageOptions {
-            modulus: self.modulus,
-            poisson,
-            poisson_given: self.poisson.is_some(),
-            temperature_tolerance_c: tol,
-            fit: FitOptions {
-                t_ref_c,
-                method: self.method,
-                terms: self.terms,
-                g_inf,
-                shift_factors: None,
-                max_temp_c,
-                max_terms: self.max_terms,
-                wlf_c2_k,
-            },
-            material_name: self.name.clone(),
-            plots: !self.no_plots,
-            parameters,
-        })
+        let optional_temperature =
+            |flag: &str, t: &Option<String>| t.as_deref().map(|t| temperature(flag, t)).transpose();
+        let mut cfg = Config::new(Data::File(input.clone()));
+        cfg.shift_factors = self.shift_factors.clone();
+        cfg.modulus = self.modulus;
+        cfg.poisson = self.poisson;
+        cfg.temperature_tolerance_k = temperature("--temp-tol", &self.temp_tol)?;
+        cfg.fit = FitOptions {
+            t_ref_c: optional_temperature("--tref", &self.tref)?,
+            method: self.method,
+            terms: self.terms,
+            g_inf,
+            shift_factors: None,
+            max_temp_c: optional_temperature("--max-temp", &self.max_temp)?,
+            max_terms: self.max_terms,
+            wlf_c2_k: self.wlf_c2.as_deref().map(wlf_c2).transpose()?,
+        };
+        cfg.material_name = self.name.clone();
+        cfg.plots = !self.no_plots;
+        Ok(cfg)
     }
-}
-
-fn read(path: &Path) -> Result<String, Error> {
-    std::fs::read_to_string(path).map_err(|source| {
-        Error::State(StateError::Io {
-            path: path.to_path_buf(),
-            action: "read",
-            source,
-        })
-    })
 }
 
 /// Run the stage as the command line asks; returns the outcome and the output directory.
 pub fn run_outcome(args: &Args) -> Result<(Outcome, PathBuf), Error> {
-    let (Some(input), Some(out)) = (&args.input, &args.out) else {
+    let Some(out) = &args.out else {
         return Err(Error::option("INPUT/--out", "both are required"));
     };
-    let opts = args.stage_options()?;
-    let text = read(input)?;
-    let name = input.display().to_string();
-    let shift = args
-        .shift_factors
-        .as_ref()
-        .map(|p| (p.display().to_string(), read(p)));
-    let shift_text = match &shift {
-        Some((n, t)) => Some((
-            n.clone(),
-            t.as_ref()
-                .map_err(|e| Error::option("--shift-factors", e.to_string()))?
-                .clone(),
-        )),
-        None => None,
-    };
-    let outcome = run_stage(
-        Input {
-            name: &name,
-            text: &text,
-        },
-        shift_text.as_ref().map(|(n, t)| Input { name: n, text: t }),
-        &opts,
-        out,
-    )?;
+    let outcome = stage::run(&args.config()?, out)?;
     Ok((outcome, out.clone()))
 }
 

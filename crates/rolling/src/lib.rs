@@ -20,7 +20,6 @@ pub mod contact_schur;
 pub mod drive;
 pub mod friction;
 pub mod inertia;
-pub mod krylov;
 pub mod newton_krylov;
 pub mod output;
 pub mod points;

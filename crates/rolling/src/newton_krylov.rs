@@ -11,9 +11,9 @@
 //! GMRES converges in few iterations and renewed when it does not; a backtracking line search
 //! on |R| guards each correction.
 
-use crate::krylov::gmres;
 use crate::preconditioner::{Kind, Preconditioner};
 use roadgrip_fem::sparse::CscMatrix;
+use roadgrip_mechanics::krylov::gmres;
 use std::time::Instant;
 
 /// A steady problem: residual, local tangent, the dofs held at their current values.

@@ -221,14 +221,12 @@ fn read_inputs(cfg: &Config, prov: &mut ProvenanceBuilder) -> Result<Inputs, Err
     let mut warnings = Vec::new();
     let t_fp = fp.payload.temperature_c;
     let g_fp = fp.payload.rubber_shear_modulus_pa;
-    let g_mat = mat.payload.relaxation_at(fp.payload.loading_time_s, t_fp);
+    let g_mat = mat.payload.g_inf_pa;
     if (g_mat - g_fp).abs() > 0.05 * g_fp {
         warnings.push(format!(
-            "the footprint's rubber (G = {:.3} MPa) is not the material's G({} s, {} C) = {:.3} MPa: \
-             the static state is only the starting guess",
+            "the footprint's rubber (G = {:.3} MPa) is not the material's relaxed modulus \
+             g_inf = {:.3} MPa: the static state is only the starting guess",
             g_fp * 1e-6,
-            fp.payload.loading_time_s,
-            t_fp,
             g_mat * 1e-6
         ));
     }

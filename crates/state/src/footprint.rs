@@ -56,7 +56,8 @@ pub struct PressureImage {
 pub struct Footprint {
     pub tire: String,
     pub inflation_pa: f64,
-    /// The rubber as loaded: shear modulus G(t/aT) at the loading time and temperature, Pa.
+    /// The rubber as loaded: the relaxed shear modulus g_inf of its compound (a static print
+    /// is an equilibrium), Pa.
     pub rubber_shear_modulus_pa: f64,
     pub rubber_bulk_modulus_pa: f64,
     /// Young's modulus of each rebar layer as the model used it (the mesh's layer order), Pa.
@@ -70,7 +71,7 @@ pub struct Footprint {
     /// later stage needs to rebuild the same model. `None` for a footprint not computed on a
     /// mesh (a synthetic one).
     pub mesh_file: Option<String>,
-    pub loading_time_s: f64,
+    /// Tire temperature, C: where the rolling stage's rubber starts from.
     pub temperature_c: f64,
     /// Radius of the inflated, unloaded tire at the bottom, m.
     pub inflated_radius_m: f64,
@@ -92,7 +93,7 @@ pub struct Footprint {
 impl StateKind for Footprint {
     const SCHEMA: &'static str = "roadgrip.footprint";
     /// 2: the mesh file, rebar moduli and contact law of the model.
-    const VERSION: u32 = 2;
+    const VERSION: u32 = 3;
     fn check(&self, context: &str) -> Result<(), StateError> {
         self.validate(context)
     }
@@ -177,7 +178,6 @@ mod tests {
             contact_penalty_pa_m: 5.0e9,
             contact_smoothing_m: 1.0e-5,
             mesh_file: Some("tire_mesh.ron".into()),
-            loading_time_s: 120.0,
             temperature_c: 20.0,
             inflated_radius_m: 0.32,
             result: p.clone(),

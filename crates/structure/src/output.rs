@@ -96,7 +96,7 @@ pub fn outer_surface(tm: &TireModel, u: &[f64]) -> TriSurface {
 }
 
 /// The footprint document of the last load, computed on the mesh `mesh_file` (relative to
-/// the footprint's directory) with the materials `mats`.
+/// the footprint's directory) with the materials `mats`, the tire at `temperature_c`.
 #[allow(clippy::too_many_arguments)]
 pub fn footprint_document(
     tm: &TireModel,
@@ -104,7 +104,7 @@ pub fn footprint_document(
     contact: Vec<NodePressure>,
     inflation_pa: f64,
     mats: &TireMaterials,
-    loading: (f64, f64),
+    temperature_c: f64,
     mesh_file: &str,
 ) -> Footprint {
     let u = &res.u;
@@ -134,8 +134,7 @@ pub fn footprint_document(
         contact_penalty_pa_m: mats.penalty_pa_m,
         contact_smoothing_m: mats.contact_smoothing_m,
         mesh_file: Some(mesh_file.into()),
-        loading_time_s: loading.0,
-        temperature_c: loading.1,
+        temperature_c,
         inflated_radius_m: res.inflated_radius_m,
         result: res.points.last().cloned().unwrap_or(empty),
         load_deflection: res.points.clone(),

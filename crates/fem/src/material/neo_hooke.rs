@@ -41,10 +41,11 @@ impl NeoHooke {
         }
     }
 
-    /// The relaxed rubber of a `material` held for `time_s` at `temperature_c`:
-    /// G = G(t) through the shift function, K from the material's Poisson's ratio.
-    pub fn from_material(m: &Material, time_s: f64, temperature_c: f64) -> Self {
-        Self::from_g_nu(m.relaxation_at(time_s, temperature_c), m.poisson.value)
+    /// The fully relaxed rubber of a `material`: G = g_inf = G(t -> infinity), the same at
+    /// every temperature (the WLF shift moves only the relaxation times); K from the
+    /// material's Poisson's ratio.
+    pub fn relaxed(m: &Material) -> Self {
+        Self::from_g_nu(m.g_inf_pa, m.poisson.value)
     }
 
     /// Small-strain Young's modulus E = 9 K G / (3 K + G), Pa.

@@ -236,6 +236,11 @@ impl DirectSolver {
         }
     }
 
+    /// Whether a factorisation is held (the last `factor` or `factor_indefinite` succeeded).
+    pub fn is_factored(&self) -> bool {
+        !matches!(self.numeric, Numeric::None)
+    }
+
     /// Solve A x = b in place (b becomes x) with the last factorisation.
     ///
     /// # Panics

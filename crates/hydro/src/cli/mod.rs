@@ -4,14 +4,14 @@
 
 mod dambreak;
 mod empirical;
-mod report;
+pub(crate) mod report;
 mod rigid_tire;
 mod still_water;
 #[cfg(test)]
 mod tests;
 
 pub use dambreak::DamBreakArgs;
-pub use empirical::{empirical_inputs, empirical_to_dir, EmpiricalArgs};
+pub use empirical::{empirical_inputs, EmpiricalArgs};
 pub use rigid_tire::RigidTireArgs;
 pub use still_water::StillWaterArgs;
 
@@ -19,6 +19,7 @@ use crate::Error;
 use clap::{Parser, Subcommand};
 use roadgrip_state::summary::Summary;
 use roadgrip_state::units::{parse_quantity, Dimension};
+use std::path::Path;
 
 #[derive(Parser, Debug, Clone)]
 #[command(
@@ -50,18 +51,22 @@ pub fn run(args: &Args) -> Result<Summary, Error> {
 
 /// Run one subcommand (also the dispatch of a command line that adds subcommands to these).
 pub fn run_command(command: &Command) -> Result<Summary, Error> {
-    let (out, program) = match command {
-        Command::Empirical(a) => (&a.out, "hydroplane empirical"),
-        Command::Dambreak(a) => (&a.out, "hydroplane dambreak"),
-        Command::StillWater(a) => (&a.out, "hydroplane still-water"),
-        Command::RigidTire(a) => (&a.out, "hydroplane rigid-tire"),
+    // each run holds its output directory's lock (the empirical stage takes its own)
+    let locked = |out: &Path, program: &str, run: &dyn Fn() -> Result<Summary, Error>| {
+        let _lock = roadgrip_state::lock::OutputLock::acquire(out, program)?;
+        run()
     };
-    let _lock = roadgrip_state::lock::OutputLock::acquire(out, program)?;
     match command {
         Command::Empirical(a) => empirical::run_empirical(a),
-        Command::Dambreak(a) => dambreak::run_dambreak(a),
-        Command::StillWater(a) => still_water::run_still_water(a),
-        Command::RigidTire(a) => rigid_tire::run_rigid_tire(a),
+        Command::Dambreak(a) => {
+            locked(&a.out, "hydroplane dambreak", &|| dambreak::run_dambreak(a))
+        }
+        Command::StillWater(a) => locked(&a.out, "hydroplane still-water", &|| {
+            still_water::run_still_water(a)
+        }),
+        Command::RigidTire(a) => locked(&a.out, "hydroplane rigid-tire", &|| {
+            rigid_tire::run_rigid_tire(a)
+        }),
     }
 }
 

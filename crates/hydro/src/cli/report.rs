@@ -24,7 +24,7 @@ fn outcome_of(rec: &SolverRecord) -> RunOutcome {
 }
 
 /// Write the `hydro` state of a run.
-pub(super) fn write_state(
+pub(crate) fn write_state(
     out: &Path,
     hydro: Hydro,
     prov: &ProvenanceBuilder,

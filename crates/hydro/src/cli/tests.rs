@@ -330,3 +330,33 @@ fn test_rigid_tire_with_0_01mm_cells_is_refused_with_the_memory_figure() {
         "refused before the body is built at 0.01 mm (seconds of work)"
     );
 }
+
+/// The command line only parses into the stage's typed inputs: `--pressure 200kPa
+/// --water-depth 5mm` and the typed call with 2e5 Pa and 5e-3 m (as the chain makes it)
+/// write the same table and state; the typed call refuses what the command line refuses.
+#[test]
+fn test_the_command_line_and_the_typed_config_give_the_same_speeds() {
+    use crate::stage::{run, Config};
+    let mut a = empirical_at("200kPa", None);
+    a.water_depth = Some("5mm".into());
+    a.out = tmp("typed-cli");
+    run_empirical(&a).unwrap();
+    let mut cfg = Config::new(2e5);
+    cfg.water_depth_m = Some(5e-3);
+    let out = tmp("typed-config");
+    run(&cfg, &out).unwrap();
+    let read = |d: &PathBuf, f: &str| std::fs::read_to_string(d.join(f)).unwrap();
+    assert_eq!(read(&a.out, "empirical.csv"), read(&out, "empirical.csv"));
+    assert_eq!(read(&a.out, "summary.csv"), read(&out, "summary.csv"));
+    let state = |d: &PathBuf| {
+        roadgrip_state::read_document::<roadgrip_state::hydro::Hydro>(&d.join("hydro.ron"))
+            .unwrap()
+            .payload
+    };
+    assert_eq!(state(&a.out), state(&out));
+    cfg.wambold_k = Some([1.0, f64::NAN, 3.0, 4.0, 5.0]);
+    let bad = tmp("typed-bad");
+    let e = run(&cfg, &bad).unwrap_err().to_string();
+    assert!(e.contains("--wambold-k") && e.contains("finite"), "{e}");
+    assert!(!bad.exists(), "nothing written");
+}

@@ -6,8 +6,6 @@ use crate::stage::{Case, Config, TireSource};
 use roadgrip_state::units::{parse_list, parse_quantity, Dimension};
 use std::path::PathBuf;
 
-/// Thesis section 3.2.3: the footprint was held on the Fuji film for 2 min.
-pub const DEFAULT_LOADING_TIME: &str = "120s";
 /// Where the tire comes from and how it is loaded (shared by the run and `calibrate`).
 #[derive(Debug, Clone, clap::Args)]
 pub struct CaseArgs {
@@ -23,13 +21,13 @@ pub struct CaseArgs {
     /// Inflation pressure (e.g. 200kPa).
     #[arg(long, default_value = "200kPa", allow_hyphen_values = true)]
     pub pressure: String,
-    /// Rubber `material` state (prony-fit output); G(t) at the loading time and temperature.
+    /// Rubber `material` state (prony-fit output): the print's rubber is its relaxed
+    /// modulus g_inf, as the spec's rubber is its compound's (a static print is an
+    /// equilibrium; docs/validation.md, "The rubber of a static footprint").
     #[arg(long)]
     pub material: Option<PathBuf>,
-    /// How long the load is held (the relaxed rubber modulus G(t) is used), e.g. 120s.
-    #[arg(long, default_value = DEFAULT_LOADING_TIME, allow_hyphen_values = true)]
-    pub loading_time: String,
-    /// Tire temperature, e.g. 20C.
+    /// Tire temperature, e.g. 20C: recorded in the footprint as the temperature the rolling
+    /// stage's rubber starts from (the relaxed rubber of the print does not depend on it).
     #[arg(long, default_value = "20C", allow_hyphen_values = true)]
     pub temperature: String,
     /// Young's modulus of the carcass ply cords (overrides the tire's), e.g. 13000MPa.
@@ -80,7 +78,6 @@ impl CaseArgs {
             mesh: None,
             pressure: "200kPa".into(),
             material: None,
-            loading_time: DEFAULT_LOADING_TIME.into(),
             temperature: "20C".into(),
             e_ply: None,
             e_belt: None,
@@ -177,7 +174,6 @@ impl CaseArgs {
             tire,
             pressure_pa: parse_quantity(&self.pressure, Dimension::Pressure)?,
             material: self.material.clone(),
-            loading_time_s: parse_quantity(&self.loading_time, Dimension::Time)?,
             temperature_c: parse_quantity(&self.temperature, Dimension::TemperatureC)?,
             e_ply_pa: optional(&self.e_ply, Dimension::Pressure)?,
             e_belt_pa: optional(&self.e_belt, Dimension::Pressure)?,

@@ -23,7 +23,7 @@ mod args;
 mod calibrate;
 
 pub use crate::stage::{DEFAULT_RUBBER, MESH_FILE};
-pub use args::{Args, CalibrateArgs, CaseArgs, Command, RunArgs, DEFAULT_LOADING_TIME};
+pub use args::{Args, CalibrateArgs, CaseArgs, Command, RunArgs};
 pub use calibrate::calibration_score;
 
 use roadgrip_fem::sparse::DirectSolver;

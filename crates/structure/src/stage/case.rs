@@ -23,7 +23,6 @@ pub(crate) struct Resolved {
     pub spec: Option<TireSpec>,
     pub rubber: NeoHooke,
     pub pressure: f64,
-    pub loading_time: f64,
     pub temperature: f64,
     pub e_ply: Option<f64>,
     pub e_belt: Option<f64>,
@@ -39,17 +38,17 @@ fn read_text(p: &Path) -> Result<String, StateError> {
 }
 
 /// Check the case `c`, read the mesh or build it with the mesher, choose the rubber (the
-/// material file's G(t), else the spec's, else [`DEFAULT_RUBBER`]); the inputs go into `prov`.
+/// relaxed modulus g_inf of the material file, else the spec's, which a spec states as its
+/// compound's g_inf, else [`DEFAULT_RUBBER`]); the inputs go into `prov`.
 pub(crate) fn resolve(
     c: &Case,
     mesher: Option<&dyn Mesher>,
     prov: &mut ProvenanceBuilder,
 ) -> Result<Resolved, Error> {
     c.check()?;
-    let (pressure, loading_time, temperature) = (c.pressure_pa, c.loading_time_s, c.temperature_c);
+    let (pressure, temperature) = (c.pressure_pa, c.temperature_c);
     let (e_ply, e_belt) = (c.e_ply_pa, c.e_belt_pa);
     prov.parameter("pressure_pa", pressure)
-        .parameter("loading_time_s", loading_time)
         .parameter("temperature_c", temperature);
     let need = |what: &str| {
         Error::Mesher(format!(
@@ -117,7 +116,7 @@ pub(crate) fn resolve(
             let doc = read_document::<Material>(p)?;
             doc.payload.validate(&p.display().to_string())?;
             prov.input(InputFile::hash(p)?);
-            NeoHooke::from_material(&doc.payload, loading_time, temperature)
+            NeoHooke::relaxed(&doc.payload)
         }
         (None, Some(s)) => NeoHooke::from_g_nu(s.rubber.shear_modulus_pa, s.rubber.poisson),
         (None, None) => NeoHooke::from_g_nu(DEFAULT_RUBBER.0, DEFAULT_RUBBER.1),
@@ -127,7 +126,6 @@ pub(crate) fn resolve(
         spec,
         rubber,
         pressure,
-        loading_time,
         temperature,
         e_ply,
         e_belt,
@@ -195,6 +193,9 @@ pub(crate) fn options(c: &Case) -> Options {
         } else {
             Tangent::Auto
         },
+        // keep a factorisation while it still converges: 7 factorisations instead of 24 on
+        // the PIARC footprint (docs/performance.md)
+        reuse_factor: true,
         verbose: !c.quiet,
         ..Options::default()
     }

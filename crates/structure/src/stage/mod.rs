@@ -15,9 +15,6 @@ use crate::cli::{Error, Mesher};
 use roadgrip_state::StateError;
 use std::path::PathBuf;
 
-/// Thesis section 3.2.3: the footprint was held on the Fuji film for 2 min, s.
-pub const DEFAULT_LOADING_TIME_S: f64 = 120.0;
-
 /// Where the tire comes from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum TireSource {
@@ -35,11 +32,11 @@ pub struct Case {
     pub tire: TireSource,
     /// Inflation pressure, Pa.
     pub pressure_pa: f64,
-    /// Rubber `material` state: its G(t) at the loading time and temperature.
+    /// Rubber `material` state: the print's rubber is its relaxed modulus g_inf (the rule
+    /// of the static footprint: docs/validation.md, "The rubber of a static footprint").
     pub material: Option<PathBuf>,
-    /// How long the load is held (the relaxed rubber modulus G(t)), s.
-    pub loading_time_s: f64,
-    /// Tire temperature, C.
+    /// Tire temperature, C: recorded in the footprint as the rubber temperature the rolling
+    /// stage starts from; the relaxed rubber of the print does not depend on it.
     pub temperature_c: f64,
     /// Young's moduli of the carcass-ply and belt cords (overriding the tire's), Pa.
     pub e_ply_pa: Option<f64>,
@@ -58,13 +55,12 @@ pub struct Case {
 }
 
 impl Case {
-    /// The defaults of the command line (200 kPa, 120 s, 20 C) for `tire`.
+    /// The defaults of the command line (200 kPa, 20 C) for `tire`.
     pub fn new(tire: TireSource) -> Self {
         Case {
             tire,
             pressure_pa: 200e3,
             material: None,
-            loading_time_s: DEFAULT_LOADING_TIME_S,
             temperature_c: 20.0,
             e_ply_pa: None,
             e_belt_pa: None,
@@ -89,13 +85,6 @@ impl Case {
                 "--pressure",
                 format!("{} Pa", self.pressure_pa),
                 "the inflation pressure must lie in (0, 2 MPa)",
-            ));
-        }
-        if !(self.loading_time_s > 0.0 && self.loading_time_s.is_finite()) {
-            return Err(bad(
-                "--loading-time",
-                format!("{}s", self.loading_time_s),
-                "must be a time > 0",
             ));
         }
         if !(self.temperature_c > -273.15 && self.temperature_c < 500.0) {

@@ -43,7 +43,10 @@ pub(crate) fn static_summary(
             },
             "s",
         )
+        .num("reused_factorisations", t.reuses as f64, "-")
+        .num("reuse_products", t.reuse_products as f64, "-")
         .num("time_assembly", t.assembly_s, "s")
+        .num("time_solve", t.solve_s, "s")
         .num("wall_time", started.elapsed().as_secs_f64(), "s");
     s
 }

@@ -61,7 +61,6 @@ pub(crate) fn static_run(
         &out.join(MESH_FILE),
         &Document::new(r.mesh.clone(), prov.finish(RunOutcome::Completed)),
     )?;
-    let loading = (r.loading_time, r.temperature);
     let log = |s: &str| {
         if !c.quiet {
             eprintln!("tire-static: {s}");
@@ -81,7 +80,15 @@ pub(crate) fn static_run(
                 steps: vec![],
                 timing: Default::default(),
             });
-            let doc = footprint_document(&tm, &res, vec![], r.pressure, &mats, loading, MESH_FILE);
+            let doc = footprint_document(
+                &tm,
+                &res,
+                vec![],
+                r.pressure,
+                &mats,
+                r.temperature,
+                MESH_FILE,
+            );
             write_document(
                 &state_path,
                 &Document::new(
@@ -98,8 +105,15 @@ pub(crate) fn static_run(
         }
     };
     let contact = node_pressures(&solver);
-    let doc: Footprint =
-        footprint_document(&tm, &res, contact, r.pressure, &mats, loading, MESH_FILE);
+    let doc: Footprint = footprint_document(
+        &tm,
+        &res,
+        contact,
+        r.pressure,
+        &mats,
+        r.temperature,
+        MESH_FILE,
+    );
     write_document(
         &state_path,
         &Document::new(doc, prov.finish(RunOutcome::Completed)),

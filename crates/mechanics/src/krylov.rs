@@ -1,7 +1,8 @@
-//! Restarted GMRES with right preconditioning (Saad & Schultz 1986), for the Newton-Krylov
-//! solve of steady rolling: the Jacobian is applied without being formed (a directional
-//! difference of the residual, which carries the transport of history along the rings
-//! exactly) and preconditioned by a sparse factorisation of the local tangent.
+//! Restarted GMRES with right preconditioning (Saad & Schultz 1986). Two users: the
+//! Newton-Krylov solve of steady rolling (the Jacobian applied without being formed, a
+//! directional difference of the residual, preconditioned by a sparse factorisation of the
+//! local tangent) and [`crate::newton`], which solves with the current tangent preconditioned
+//! by an earlier iteration's factorisation instead of factorising again.
 //!
 //! Solves A x = b for x, minimising |b - A M^-1 y| over the Krylov space of A M^-1, x = M^-1 y.
 
