@@ -19,8 +19,8 @@ echo "study: material in $MATERIAL"
 
 # --- Stage 3 (static): inflation and footprint of the PIARC tire (tire-static) -------------
 # The PIARC preset at its static-footprint mesh density (its static_mesh: 48 segments, 8 mm
-# section elements), inflated to 200 kPa and loaded through the thesis' load classes; the rubber is G(t) of the
-# fitted material at a 2 min hold (Fuji film, thesis 3.2.3) and 20 C.
+# section elements), inflated to 200 kPa and loaded through the thesis' load classes; the rubber is the
+# fitted material's relaxed modulus g_inf (the static footprint's rule, docs/validation.md).
 cargo build --release -q -p tire-static
 "$BIN/tire-static" --preset piarc-165r15 \
   --material "$MATERIAL" --pressure 200kPa --loads 1200,2000,3000,4000N --out "$OUT/static"

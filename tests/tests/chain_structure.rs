@@ -8,6 +8,24 @@ use roadgrip_state::summary::Summary;
 use roadgrip_state::{read_document, write_document, Document, RunOutcome};
 use roadgrip_structure::cli::{run, Args, CaseArgs, RunArgs};
 
+/// The toy tire with `n_theta` segments written as a `tire-mesh` state into `dir`.
+fn toy_mesh(dir: &std::path::Path, n_theta: usize) -> std::path::PathBuf {
+    let mesh_path = dir.join("tire_mesh.ron");
+    write_document(
+        &mesh_path,
+        &Document::new(
+            ToyTire {
+                n_theta,
+                ..ToyTire::default()
+            }
+            .mesh(),
+            ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed),
+        ),
+    )
+    .unwrap();
+    mesh_path
+}
+
 #[test]
 fn test_chain_structure_toy_tire_footprint_state_reads_back() {
     let dir = roadgrip_chain_tests::scratch("structure");
@@ -109,19 +127,7 @@ fn test_chain_structure_refuses_impossible_loads_and_pressure() {
 fn test_the_command_line_and_the_typed_config_give_the_same_footprint() {
     use roadgrip_structure::stage::{Case, Config, TireSource};
     let dir = roadgrip_chain_tests::scratch("structure-typed");
-    let mesh_path = dir.join("tire_mesh.ron");
-    write_document(
-        &mesh_path,
-        &Document::new(
-            ToyTire {
-                n_theta: 24,
-                ..ToyTire::default()
-            }
-            .mesh(),
-            ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed),
-        ),
-    )
-    .unwrap();
+    let mesh_path = toy_mesh(&dir, 24);
     let mut case = CaseArgs::for_mesh(mesh_path.clone(), dir.join("cli"));
     case.pressure = "150kPa".into();
     case.quiet = true;
@@ -175,19 +181,7 @@ fn test_one_tire_prints_one_footprint_with_or_without_its_material() {
     assert_eq!(spec.rubber.shear_modulus_pa, TABLE_2_1_G_INF_PA);
     assert_eq!(DEFAULT_RUBBER.0, TABLE_2_1_G_INF_PA);
     let material = roadgrip_chain_tests::embedded_material(&dir.join("prony-fit"));
-    let mesh_path = dir.join("tire_mesh.ron");
-    write_document(
-        &mesh_path,
-        &Document::new(
-            ToyTire {
-                n_theta: 24,
-                ..ToyTire::default()
-            }
-            .mesh(),
-            ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed),
-        ),
-    )
-    .unwrap();
+    let mesh_path = toy_mesh(&dir, 24);
     let print = |name: &str, material: Option<&std::path::Path>, temperature_c: f64| {
         let mut case = Case::new(TireSource::Mesh(mesh_path.clone()));
         case.pressure_pa = 150e3;

@@ -369,11 +369,14 @@ fn prony_fit(call: &StageCall) -> StageResult {
     use roadgrip_prony::stage::{run, Config, Data};
     let s = call.scenario;
     let mut cfg = Config::new(s.rheology.clone().map_or(Data::Embedded, Data::File));
-    // the scenario's check admits only these two
-    cfg.modulus = Some(if s.modulus == "tensile" {
-        ModulusKind::Tensile
-    } else {
-        ModulusKind::Shear
+    cfg.modulus = Some(match s.modulus.as_str() {
+        "shear" => ModulusKind::Shear,
+        "tensile" => ModulusKind::Tensile,
+        other => {
+            return Err(format!(
+                "scenario field `modulus`: must be \"shear\" or \"tensile\", found \"{other}\""
+            ))
+        }
     });
     cfg.fit.t_ref_c = Some(s.t_ref_c);
     cfg.plots = call.plots;

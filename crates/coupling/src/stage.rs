@@ -5,7 +5,8 @@
 //!
 //! The rubber: by default its shear relaxation modulus G(t_c) at the contact time
 //! t_c = L / V of a tread element passing the footprint (L the footprint length, at the
-//! footprint's temperature, the material's WLF): at 80 km/h on the PIARC's 158 mm footprint, 7 ms.
+//! footprint's temperature, the material's WLF): at 80 km/h on the PIARC's 167 mm footprint,
+//! 7.5 ms.
 //! `Rubber::Footprint` keeps the footprint's own modulus (the tire exactly as tire-static
 //! left it: the rigid-limit check).
 //!

@@ -149,22 +149,6 @@ pub struct Inputs {
     pub wambold_k: Option<[f64; 5]>,
 }
 
-impl Inputs {
-    /// At `pressure_pa` only: a flooded surface, the thesis' 10 % spin-down, no texture,
-    /// tread, footprint or Wambold coefficients given.
-    pub fn new(pressure_pa: f64) -> Self {
-        Inputs {
-            pressure_pa,
-            water_depth_m: None,
-            mtd_m: None,
-            tread_depth_m: None,
-            footprint_aspect: None,
-            spin_down_pct: 10.0,
-            wambold_k: None,
-        }
-    }
-}
-
 /// One model evaluated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Prediction {
@@ -195,18 +179,28 @@ pub fn smooth_tire_on_film(
     depth_m: f64,
 ) -> Result<Vec<roadgrip_state::hydro::EmpiricalSpeed>, crate::Error> {
     let inp = Inputs {
-        pressure_pa,
         water_depth_m: Some(depth_m),
-        mtd_m: None,
         tread_depth_m: Some(0.0),
-        footprint_aspect: None,
-        spin_down_pct: 10.0,
-        wambold_k: None,
+        ..Inputs::new(pressure_pa)
     };
     Ok(evaluate(&inp)?.iter().map(Prediction::to_state).collect())
 }
 
 impl Inputs {
+    /// At `pressure_pa` only: a flooded surface, the thesis' 10 % spin-down, no texture,
+    /// tread, footprint or Wambold coefficients given.
+    pub fn new(pressure_pa: f64) -> Self {
+        Inputs {
+            pressure_pa,
+            water_depth_m: None,
+            mtd_m: None,
+            tread_depth_m: None,
+            footprint_aspect: None,
+            spin_down_pct: 10.0,
+            wambold_k: None,
+        }
+    }
+
     /// Refuse physically impossible inputs, naming the option.
     pub fn validate(&self) -> Result<(), crate::Error> {
         let positive = |name: &str, v: Option<f64>| match v {
@@ -581,16 +575,7 @@ mod tests {
 
     #[test]
     fn test_evaluate_refuses_negative_pressure_and_names_the_option() {
-        let inp = Inputs {
-            pressure_pa: -1.0,
-            water_depth_m: None,
-            mtd_m: None,
-            tread_depth_m: None,
-            footprint_aspect: None,
-            spin_down_pct: 10.0,
-            wambold_k: None,
-        };
-        let e = evaluate(&inp).unwrap_err().to_string();
+        let e = evaluate(&Inputs::new(-1.0)).unwrap_err().to_string();
         assert!(e.contains("--pressure"), "{e}");
     }
 

@@ -114,6 +114,13 @@ pub fn gmres(
             g[k] *= cs[k];
             k_used = k + 1;
             rel = g[k + 1].abs() / bnorm;
+            if !rel.is_finite() {
+                return GmresReport {
+                    iterations,
+                    relative_residual: rel,
+                    converged: false,
+                };
+            }
             if rel <= tolerance || iterations >= max_iterations || d == 0.0 {
                 break;
             }

@@ -32,13 +32,17 @@ const MAX_RISES: usize = 4;
 /// A correction from an earlier factorisation ([`Options::reuse_factor`]): GMRES on the
 /// current tangent, preconditioned by the factor, must reach |K du + R| <= this x |R| (an
 /// inexact Newton step: where R is near-linear the residual still falls some 30 times per
-/// iteration; the convergence test stays on R itself). On the PIARC footprint 3e-2 took 7
-/// factorisations, 1e-2 took 11 and 1e-4 took 14 (of 24 without reuse); 5e-2 was too loose,
-/// its load step diverged and was cut back (docs/performance.md) ...
+/// iteration; the convergence test stays on R itself). On the PIARC footprint 3e-2 in 20
+/// products took 7 factorisations, 1e-2 and 1e-4 in 16 products 11 and 14 (of 24 without
+/// reuse); 5e-2 was too loose, its load step diverged and was cut back
+/// (docs/performance.md) ...
 const REUSE_TOLERANCE: f64 = 3e-2;
 /// ... within this many products with the tangent (each costs one triangular solve, about a
 /// fiftieth of a factorisation of the PIARC tire); otherwise the tangent is factorised anew.
 const REUSE_PRODUCTS: usize = 20;
+/// ... and only while |R| is above this many times the convergence target: the last
+/// corrections are exact Newton steps.
+const REUSE_ABOVE: f64 = 10.0;
 
 /// Which tangent a problem assembles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -105,9 +109,12 @@ pub struct Options {
     /// Before factorising a tangent, try the last factorisation as the preconditioner of
     /// GMRES on it (a Newton correction to [`REUSE_TOLERANCE`] at a fraction of the cost
     /// while the tangent has changed little); factorise only where that does not converge in
-    /// [`REUSE_PRODUCTS`] products. Off by default: the inexact corrections give up Newton's
+    /// [`REUSE_PRODUCTS`] products, and only while |R| is above [`REUSE_ABOVE`] times the
+    /// target. Off by default: the inexact corrections give up Newton's
     /// quadratic rate, which the verification tests and the rolling stage's continuation
-    /// rely on; the static stage turns it on.
+    /// rely on; the static stage turns it on. A reused correction skips the checks of a new
+    /// factorisation (the LBL^T accuracy test, the stabilised fallback; not tried under
+    /// [`Tangent::AutoStabilised`]): only the line search guards it.
     pub reuse_factor: bool,
     /// Report each iteration's |R| and the tangent's fallbacks on stderr.
     pub verbose: bool,
@@ -300,7 +307,9 @@ impl Newton {
                 p.commit(u);
                 return Ok(Ok(history));
             }
-            if !self.direction(p, u, &fixed, &r, &mut du)? {
+            // exact corrections near the target
+            let near = rn <= REUSE_ABOVE * self.options.tolerance * reference;
+            if !self.direction(p, u, &fixed, &r, &mut du, !near)? {
                 return not_converged(history);
             }
             base.copy_from_slice(u);
@@ -352,7 +361,9 @@ impl Newton {
     }
 
     /// The Newton correction K du = -R at the current iterate, with the prescribed dofs moved
-    /// to their values; `self.k` holds the tangent of `u` on entry. The tangent is factorised
+    /// to their values; `self.k` holds the tangent of `u` on entry. Under
+    /// [`Options::reuse_factor`] GMRES preconditioned by the factorisation held is tried first
+    /// ([`Newton::reuse`]); otherwise, or where it does not converge, the tangent is factorised
     /// by Cholesky (LU under `Tangent::Unsymmetric`); where it is not positive definite (cords
     /// in compression), under `Tangent::Auto` by Bunch-Kaufman LBL^T, so that Newton keeps
     /// its quadratic rate on the consistent tangent, and under `Tangent::AutoStabilised` (or
@@ -366,13 +377,18 @@ impl Newton {
         fixed: &[(usize, f64)],
         r: &[f64],
         du: &mut [f64],
+        may_reuse: bool,
     ) -> Result<bool, SolverError> {
         let n = du.len();
         for (d, v) in du.iter_mut().zip(r) {
             *d = -v;
         }
         self.constrain(p, u, fixed, du);
-        if self.options.reuse_factor && self.linear.is_factored() && self.reuse(du) {
+        // (not under AutoStabilised, whose fallback GMRES on the consistent tangent would skip)
+        let reuse = may_reuse
+            && self.options.reuse_factor
+            && self.options.tangent != Tangent::AutoStabilised;
+        if reuse && self.linear.is_factored() && self.reuse(du) {
             return Ok(true);
         }
         let t = Instant::now();
@@ -416,6 +432,8 @@ impl Newton {
                 .assemble(p, u, TangentKind::Stabilised, &mut r2)
                 .is_err()
             {
+                // the rejected LBL^T factor must not precondition a later correction
+                self.linear.clear();
                 return Ok(false);
             }
             for (d, v) in du.iter_mut().zip(&r2) {
@@ -732,7 +750,7 @@ mod tests {
         // without reuse: one factorisation per correction
         assert_eq!(plain.factorisations, iterations - 1);
         assert_eq!(plain.reuses, 0);
-        // with reuse: only the first correction factorises, the rest come from GMRES on it
+        // with reuse: some corrections come from GMRES on an earlier factorisation
         assert!(reused.reuses > 0, "{reused:?}");
         assert!(
             reused.factorisations < plain.factorisations,

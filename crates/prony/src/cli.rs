@@ -139,7 +139,7 @@ impl Args {
 /// Run the stage as the command line asks; returns the outcome and the output directory.
 pub fn run_outcome(args: &Args) -> Result<(Outcome, PathBuf), Error> {
     let Some(out) = &args.out else {
-        return Err(Error::option("INPUT/--out", "both are required"));
+        return Err(Error::option("--out", "required"));
     };
     let outcome = stage::run(&args.config()?, out)?;
     Ok((outcome, out.clone()))

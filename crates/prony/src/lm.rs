@@ -114,70 +114,17 @@ pub fn minimise<R: Residuals>(
 }
 
 /// J^T J (both triangles) and J^T r from the Jacobian's `n` columns of length `m`
-/// (contiguous in `cols`). Four columns i at a time against each column j, so that each load
-/// of column j serves four dot products.
+/// (contiguous in `cols`): J^T J by faer's matrix product, which picks the processor's vector
+/// width at run time (AVX2/FMA or AVX-512 where there is one).
 fn normal_equations(cols: &[f64], r: &[f64], m: usize, n: usize, jtj: &mut [f64], jtr: &mut [f64]) {
-    let col = |c: usize| &cols[c * m..(c + 1) * m];
+    use faer::linalg::matmul::matmul;
+    use faer::{Accum, MatMut, MatRef, Par};
+    let j = MatRef::from_column_major_slice(cols, m, n);
+    let out = MatMut::from_column_major_slice_mut(jtj, n, n);
+    matmul(out, Accum::Replace, j.transpose(), j, 1.0, Par::Seq);
     for (i, v) in jtr.iter_mut().enumerate() {
-        *v = dot(col(i), r);
+        *v = dot(&cols[i * m..(i + 1) * m], r);
     }
-    let mut store = |i: usize, j: usize, v: f64| {
-        jtj[i * n + j] = v;
-        jtj[j * n + i] = v;
-    };
-    let blocks = n / 4 * 4;
-    for i0 in (0..blocks).step_by(4) {
-        let a = [col(i0), col(i0 + 1), col(i0 + 2), col(i0 + 3)];
-        for j in 0..i0 + 4 {
-            let d = dot4(a, col(j));
-            for (c, v) in d.into_iter().enumerate() {
-                if j <= i0 + c {
-                    store(i0 + c, j, v);
-                }
-            }
-        }
-    }
-    for i in blocks..n {
-        for j in 0..=i {
-            store(i, j, dot(col(i), col(j)));
-        }
-    }
-}
-
-/// Four dot products a_c . b at once, each in four lanes along the vectors (so that the lanes
-/// vectorise like [`dot`]'s and each load of b serves four products).
-#[inline]
-fn dot4(a: [&[f64]; 4], b: &[f64]) -> [f64; 4] {
-    let m = b.len();
-    let (a0, a1, a2, a3) = (&a[0][..m], &a[1][..m], &a[2][..m], &a[3][..m]);
-    let (mut s0, mut s1, mut s2, mut s3) = ([0.0; 4], [0.0; 4], [0.0; 4], [0.0; 4]);
-    let quads = a0
-        .chunks_exact(4)
-        .zip(a1.chunks_exact(4))
-        .zip(a2.chunks_exact(4))
-        .zip(a3.chunks_exact(4))
-        .zip(b.chunks_exact(4));
-    for ((((x0, x1), x2), x3), y) in quads {
-        for l in 0..4 {
-            s0[l] += x0[l] * y[l];
-        }
-        for l in 0..4 {
-            s1[l] += x1[l] * y[l];
-        }
-        for l in 0..4 {
-            s2[l] += x2[l] * y[l];
-        }
-        for l in 0..4 {
-            s3[l] += x3[l] * y[l];
-        }
-    }
-    let mut out = [s0, s1, s2, s3].map(|v| v[0] + v[1] + v[2] + v[3]);
-    for k in m / 4 * 4..m {
-        for (o, x) in out.iter_mut().zip([a0, a1, a2, a3]) {
-            *o += x[k] * b[k];
-        }
-    }
-    out
 }
 
 /// Dot product in four independent lanes (so the compiler can vectorise it).

@@ -122,7 +122,10 @@ impl Config {
         }
         if let GInf::Fixed(v) = f.g_inf {
             if !(v >= 0.0 && v.is_finite()) {
-                return Err(Error::option("--g-inf", "must be >= 0 Pa"));
+                return Err(Error::option(
+                    "--g-inf",
+                    format!("must be a finite modulus >= 0 Pa, found {v}"),
+                ));
             }
         }
         let t = self.temperature_tolerance_k;

@@ -4,7 +4,7 @@
 //! viscoelastic internal stresses and the tangential contact tractions): the stress at a point
 //! depends on the deformation at every point upstream on its ring. Its exact Jacobian couples
 //! whole rings and is not formed. Instead each Newton correction solves J du = -R by GMRES
-//! ([`crate::krylov`]) with J v = (R(u + eps v) - R(u)) / eps (a directional difference of the
+//! ([`roadgrip_mechanics::krylov`]) with J v = (R(u + eps v) - R(u)) / eps (a directional difference of the
 //! residual: exact transport, no assumption), preconditioned by a sparse LU factorisation of
 //! the local tangent (every point's own algorithmic tangent, history held) — the tangent a
 //! staggered scheme would use, here only the preconditioner. The factorisation is kept while

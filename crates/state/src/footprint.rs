@@ -92,7 +92,8 @@ pub struct Footprint {
 
 impl StateKind for Footprint {
     const SCHEMA: &'static str = "roadgrip.footprint";
-    /// 2: the mesh file, rebar moduli and contact law of the model.
+    /// 2: the mesh file, rebar moduli and contact law of the model. 3: no loading time (the
+    /// rubber is the relaxed g_inf).
     const VERSION: u32 = 3;
     fn check(&self, context: &str) -> Result<(), StateError> {
         self.validate(context)

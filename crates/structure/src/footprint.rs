@@ -128,6 +128,10 @@ pub fn run_static<'m>(
         steps,
         timing: Timing::default(),
     };
+    // the wheel loads by exact Newton: there the contact set changes with every iteration,
+    // and with reused factorisations |R| rose four times in a row and the PIARC tire's 4 kN
+    // step was cut back (docs/performance.md)
+    solver.newton.options.reuse_factor = false;
     for &w in &case.loads_n {
         let name = format!("wheel load {w:.0} N");
         log(&name);

@@ -2,10 +2,9 @@
 //!
 //! W = G/2 (I1_bar - 3) + K/2 (J - 1)^2,  I1_bar = J^(-2/3) tr(b),
 //!
-//! G the shear modulus (Pa), K the bulk modulus (Pa). For the static footprint the rubber
-//! is held for a loading time t at temperature T, so G = G(t / aT(T)) from the Prony series
-//! (thesis eq. 2.9 with the WLF shift, eq. 2.4), and K follows from Poisson's ratio nu:
-//! K = 2 G (1 + nu) / (3 (1 - 2 nu)).
+//! G the shear modulus (Pa), K the bulk modulus (Pa). The static footprint's rubber is the
+//! relaxed one, G = g_inf of the Prony series (thesis eq. 2.9 at t -> infinity, the same at
+//! every temperature), and K follows from Poisson's ratio nu: K = 2 G (1 + nu) / (3 (1 - 2 nu)).
 //!
 //! As a [`Constitutive`] law it has no history; its isochoric Kirchhoff stress is
 //! tau = mu dev(b), mu = G J^(-2/3), b = F F^T, and its tangent is the structured form of

@@ -236,6 +236,11 @@ impl DirectSolver {
         }
     }
 
+    /// Drop the factorisation held (its storage too).
+    pub fn clear(&mut self) {
+        self.numeric = Numeric::None;
+    }
+
     /// Whether a factorisation is held (the last `factor` or `factor_indefinite` succeeded).
     pub fn is_factored(&self) -> bool {
         !matches!(self.numeric, Numeric::None)

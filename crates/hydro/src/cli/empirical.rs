@@ -41,9 +41,8 @@ pub fn empirical_inputs(a: &EmpiricalArgs) -> Result<Inputs, Error> {
         Some(s) => {
             let v: Result<Vec<f64>, _> = s.split(',').map(|x| x.trim().parse::<f64>()).collect();
             match v {
-                Ok(v) if v.len() == 5 && v.iter().all(|k| k.is_finite()) => {
-                    Some([v[0], v[1], v[2], v[3], v[4]])
-                }
+                // their finiteness is checked with the other inputs (`Inputs::validate`)
+                Ok(v) if v.len() == 5 => Some([v[0], v[1], v[2], v[3], v[4]]),
                 _ => {
                     return Err(Error::input(
                         "--wambold-k",

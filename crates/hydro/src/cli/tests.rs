@@ -285,7 +285,7 @@ fn test_empirical_pressure_of_1e30_or_200_pa_is_refused() {
 
 #[test]
 fn test_empirical_nan_in_wambold_k_is_refused() {
-    let e = empirical_inputs(&empirical_at("200kPa", Some("1,NaN,3,4,5")))
+    let e = run_empirical(&empirical_at("200kPa", Some("1,NaN,3,4,5")))
         .unwrap_err()
         .to_string();
     assert!(e.contains("--wambold-k") && e.contains("finite"), "{e}");

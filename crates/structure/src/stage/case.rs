@@ -193,8 +193,8 @@ pub(crate) fn options(c: &Case) -> Options {
         } else {
             Tangent::Auto
         },
-        // keep a factorisation while it still converges: 7 factorisations instead of 24 on
-        // the PIARC footprint (docs/performance.md)
+        // keep a factorisation while it still converges (inflation and road contact; the
+        // wheel loads by exact Newton: `footprint::run_static`; docs/performance.md)
         reuse_factor: true,
         verbose: !c.quiet,
         ..Options::default()

@@ -43,7 +43,8 @@ pub(crate) fn static_summary(
             },
             "s",
         )
-        .num("reused_factorisations", t.reuses as f64, "-")
+        .num("reused_corrections", t.reuses as f64, "-")
+        .num("reuse_failures", t.reuse_failures as f64, "-")
         .num("reuse_products", t.reuse_products as f64, "-")
         .num("time_assembly", t.assembly_s, "s")
         .num("time_solve", t.solve_s, "s")
