@@ -61,6 +61,18 @@ pub(crate) fn static_run(
         &out.join(MESH_FILE),
         &Document::new(r.mesh.clone(), prov.finish(RunOutcome::Completed)),
     )?;
+    // the footprint of a result and its contact pressures, on this model and mesh
+    let document = |res: &StaticResult, contact| {
+        footprint_document(
+            &tm,
+            res,
+            contact,
+            r.pressure,
+            &mats,
+            r.temperature,
+            MESH_FILE,
+        )
+    };
     let log = |s: &str| {
         if !c.quiet {
             eprintln!("tire-static: {s}");
@@ -80,15 +92,7 @@ pub(crate) fn static_run(
                 steps: vec![],
                 timing: Default::default(),
             });
-            let doc = footprint_document(
-                &tm,
-                &res,
-                vec![],
-                r.pressure,
-                &mats,
-                r.temperature,
-                MESH_FILE,
-            );
+            let doc = document(&res, vec![]);
             write_document(
                 &state_path,
                 &Document::new(
@@ -105,15 +109,7 @@ pub(crate) fn static_run(
         }
     };
     let contact = node_pressures(&solver);
-    let doc: Footprint = footprint_document(
-        &tm,
-        &res,
-        contact,
-        r.pressure,
-        &mats,
-        r.temperature,
-        MESH_FILE,
-    );
+    let doc: Footprint = document(&res, contact);
     write_document(
         &state_path,
         &Document::new(doc, prov.finish(RunOutcome::Completed)),
