@@ -173,6 +173,7 @@ fn main() {
                 initial_increment: 0.5,
                 ..Options::default()
             },
+            half_model: false,
         };
         eprintln!("roadgrip: inflation and load");
         let t = Instant::now();

@@ -53,6 +53,7 @@ fn toy_footprint(scale: f64, load_n: f64) -> (Footprint, TireMesh) {
             initial_increment: 0.5,
             ..NewtonOptions::default()
         },
+        half_model: false,
     };
     let (res, solver) = run_static(&tm, &case, |_| {}).map_err(|f| f.error).unwrap();
     let contact = node_pressures(&solver);

@@ -6,7 +6,8 @@
 //! Coulomb friction ([`contact`]), assembled in parallel ([`assembly`]) and
 //! solved by Newton-Raphson with line search, generic over the problem ([`newton`]), the static
 //! load path with its cut-back one user of it ([`load_path`]); the tire as
-//! such a model ([`tire`]); the contact patch as a print would show it ([`patch`]); the
+//! such a model ([`tire`]); the contact patch as a print would show it ([`patch`]); the half-turn symmetry of a tire
+//! on a plane road, which halves the unknowns of the static footprint ([`symmetry`]); the
 //! explicit central-difference solver of the transient rolling ([`explicit`]).
 
 pub mod assembly;
@@ -21,5 +22,6 @@ pub mod model;
 pub mod newton;
 pub mod patch;
 pub mod road;
+pub mod symmetry;
 pub mod tire;
 pub mod toy;

@@ -14,7 +14,8 @@
 use crate::assembly::{LoadAt, System};
 use crate::model::Model;
 use crate::newton::{Failure, Newton, Options, Problem, TangentKind, Timing};
-use roadgrip_fem::sparse::{CscMatrix, SolverError};
+use crate::symmetry::half_turn;
+use roadgrip_fem::sparse::{CscMatrix, Reduction, SolverError};
 
 /// How the road is driven.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,6 +103,19 @@ pub struct Solver<'m> {
     pub friction_dissipation_j: f64,
     /// Dead nodal load at the start and at the end of the next step, N per dof (empty: none).
     external: [Vec<f64>; 2],
+    /// Whether the corrections are solved on the dofs of the model's half-turn symmetry.
+    pub symmetry: Symmetry,
+}
+
+/// The unknowns a [`Solver`] factorises.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Symmetry {
+    /// All of them (the solver was not asked to look for a symmetry).
+    Full,
+    /// All of them: the model does not have the half-turn symmetry, for this reason.
+    Broken(String),
+    /// Half of them: the model has the half-turn symmetry ([`crate::symmetry`]).
+    HalfTurn,
 }
 
 /// One increment of the load path as a [`Problem`]: the loads and prescribed dofs at its
@@ -152,13 +166,46 @@ impl Problem for Increment<'_, '_> {
 
 impl<'m> Solver<'m> {
     pub fn new(model: &'m Model, options: Options) -> Result<Self, SolveError> {
+        Self::build(model, options, false)
+    }
+
+    /// The solver of `model` that solves its corrections on half the unknowns where the model
+    /// has the half-turn symmetry ([`crate::symmetry::half_turn`]; the static footprint on a
+    /// plane road), otherwise on all of them ([`Solver::symmetry`] says which, and why). Its
+    /// loads must keep the symmetry: no dead load ([`Solver::set_external`]) can be given.
+    pub fn with_symmetry(model: &'m Model, options: Options) -> Result<Self, SolveError> {
+        Self::build(model, options, true)
+    }
+
+    fn build(model: &'m Model, options: Options, symmetric: bool) -> Result<Self, SolveError> {
         let t = std::time::Instant::now();
         let system = System::new(model);
-        let mut coords = model.nodes.clone();
-        if model.road_node().is_some() {
-            coords.push([f64::NAN; 3]); // the road node goes last
-        }
-        let mut newton = Newton::new(&system.pattern, &coords, options)?;
+        let ties = if symmetric {
+            Some(half_turn(model))
+        } else {
+            None
+        };
+        let (mut newton, symmetry) = match ties {
+            Some(Ok(ties)) => {
+                let reduction =
+                    Reduction::new(&system.pattern, &ties).map_err(SolverError::Symbolic)?;
+                (
+                    Newton::reduced(&system.pattern, reduction, options)?,
+                    Symmetry::HalfTurn,
+                )
+            }
+            other => {
+                let mut coords = model.nodes.clone();
+                if model.road_node().is_some() {
+                    coords.push([f64::NAN; 3]); // the road node goes last
+                }
+                let symmetry = match other {
+                    Some(Err(why)) => Symmetry::Broken(why),
+                    _ => Symmetry::Full,
+                };
+                (Newton::new(&system.pattern, &coords, options)?, symmetry)
+            }
+        };
         newton.timing.analyse_s = t.elapsed().as_secs_f64();
         Ok(Solver {
             system,
@@ -169,6 +216,7 @@ impl<'m> Solver<'m> {
             road: None,
             friction_dissipation_j: 0.0,
             external: [vec![], vec![]],
+            symmetry,
         })
     }
 
@@ -176,6 +224,10 @@ impl<'m> Solver<'m> {
     /// entries are ignored): the step moves it linearly from the one the last step ended with.
     pub fn set_external(&mut self, mut f: Vec<f64>) {
         assert_eq!(f.len(), self.u.len(), "one external force per dof");
+        assert!(
+            self.symmetry != Symmetry::HalfTurn,
+            "a dead load on a solver of the symmetric half"
+        );
         if let Some(r) = self.model().road_node() {
             f[3 * r..3 * r + 3].fill(0.0);
         }

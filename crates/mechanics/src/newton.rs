@@ -12,11 +12,13 @@
 //! LBL^T or the stabilised tangent where that is not positive definite, [`Tangent`]) and to
 //! LU where it is not (follower pressure, friction in slip). Before it factorises, the last
 //! factorisation is tried as the preconditioner of GMRES on the new tangent
-//! ([`Options::reuse_factor`]): a factorisation is kept while it still converges.
+//! ([`Options::reuse_factor`]): a factorisation is kept while it still converges. Where the
+//! problem has a symmetry, the corrections are solved on the dofs it leaves free
+//! ([`Newton::reduced`]; the static footprint's half-turn, [`crate::symmetry`]).
 
 use crate::krylov::gmres;
 use roadgrip_fem::sparse::{
-    CscMatrix, DirectSolver, Factorisation, FillOrdering, SolverError, SparsityPattern,
+    CscMatrix, DirectSolver, Factorisation, FillOrdering, Reduction, SolverError, SparsityPattern,
 };
 use std::sync::Arc;
 use std::time::Instant;
@@ -188,7 +190,23 @@ pub struct Newton {
     pub options: Options,
     linear: DirectSolver,
     k: CscMatrix,
+    /// Where a symmetry ties the dofs ([`Newton::reduced`]): the corrections are solved on the
+    /// free dofs, with the reduced tangent's storage.
+    reduced: Option<(Reduction, CscMatrix)>,
     pub timing: Timing,
+}
+
+/// The factorisation of a tangent.
+fn factorisation(tangent: Tangent) -> Factorisation {
+    match tangent {
+        Tangent::Symmetric | Tangent::Auto | Tangent::AutoStabilised => Factorisation::Cholesky,
+        Tangent::Unsymmetric => Factorisation::Lu,
+    }
+}
+
+/// The matrix the factorisation sees: the tangent, or its reduction to the symmetric dofs.
+fn operator<'a>(k: &'a CscMatrix, reduced: &'a Option<(Reduction, CscMatrix)>) -> &'a CscMatrix {
+    reduced.as_ref().map_or(k, |(_, kr)| kr)
 }
 
 /// |R| over the free and over the prescribed dofs.
@@ -213,10 +231,7 @@ impl Newton {
         options: Options,
     ) -> Result<Self, SolverError> {
         let t = Instant::now();
-        let kind = match options.tangent {
-            Tangent::Symmetric | Tangent::Auto | Tangent::AutoStabilised => Factorisation::Cholesky,
-            Tangent::Unsymmetric => Factorisation::Lu,
-        };
+        let kind = factorisation(options.tangent);
         let ordering = match options.ordering {
             Ordering::Amd => FillOrdering::Amd,
             Ordering::NestedDissection => FillOrdering::Custom(
@@ -229,11 +244,73 @@ impl Newton {
             options,
             linear,
             k,
+            reduced: None,
             timing: Timing {
                 analyse_s: t.elapsed().as_secs_f64(),
                 ..Default::default()
             },
         })
+    }
+
+    /// Newton on `pattern` whose corrections are solved on the dofs `reduction` leaves free
+    /// (a symmetry of the problem, [`crate::symmetry`]): the tangent and the residual are
+    /// assembled in full, the correction is T x with (T^T K T) x = -T^T R. Exact where the
+    /// problem has the symmetry and the iterate is symmetric (then so is the correction).
+    /// AMD ordering only (the nested dissection orders nodes, not reduced dofs).
+    pub fn reduced(
+        pattern: &Arc<SparsityPattern>,
+        reduction: Reduction,
+        options: Options,
+    ) -> Result<Self, SolverError> {
+        if options.ordering != Ordering::Amd {
+            return Err(SolverError::Symbolic(
+                "a reduced system is ordered by AMD (the nested dissection orders nodes)".into(),
+            ));
+        }
+        let t = Instant::now();
+        let linear = DirectSolver::new(
+            &reduction.pattern,
+            factorisation(options.tangent),
+            FillOrdering::Amd,
+        )?;
+        let kr = CscMatrix::zeros(reduction.pattern.clone());
+        Ok(Newton {
+            options,
+            linear,
+            k: CscMatrix::zeros(pattern.clone()),
+            reduced: Some((reduction, kr)),
+            timing: Timing {
+                analyse_s: t.elapsed().as_secs_f64(),
+                ..Default::default()
+            },
+        })
+    }
+
+    /// Number of unknowns the factorisation sees.
+    pub fn solved_dofs(&self) -> usize {
+        operator(&self.k, &self.reduced).n()
+    }
+
+    /// The right-hand side `b` (full dofs) of the constrained tangent held in `self.k`, in the
+    /// solver's dofs; reduces the tangent where there is a reduction.
+    fn restrict_system(&mut self, b: &[f64]) -> Vec<f64> {
+        match &mut self.reduced {
+            None => b.to_vec(),
+            Some((map, kr)) => {
+                map.reduce(&self.k, kr);
+                let mut x = vec![0.0; map.n()];
+                map.restrict(b, &mut x);
+                x
+            }
+        }
+    }
+
+    /// The solver's solution `x` as the full correction `du`.
+    fn extend_correction(&self, x: &[f64], du: &mut [f64]) {
+        match &self.reduced {
+            None => du.copy_from_slice(x),
+            Some((map, _)) => map.extend(x, du),
+        }
     }
 
     fn assemble(
@@ -368,8 +445,9 @@ impl Newton {
     /// in compression), under `Tangent::Auto` by Bunch-Kaufman LBL^T, so that Newton keeps
     /// its quadratic rate on the consistent tangent, and under `Tangent::AutoStabilised` (or
     /// where the LBL^T solve is not accurate: a singular tangent) the correction comes from
-    /// the stabilised tangent, which is positive definite and converges linearly. Ok(false):
-    /// no correction could be computed.
+    /// the stabilised tangent, which is positive definite and converges linearly. Under a
+    /// reduction ([`Newton::reduced`]) all of this works on the reduced system. Ok(false): no
+    /// correction could be computed.
     fn direction(
         &mut self,
         p: &mut impl Problem,
@@ -379,33 +457,35 @@ impl Newton {
         du: &mut [f64],
         may_reuse: bool,
     ) -> Result<bool, SolverError> {
-        let n = du.len();
         for (d, v) in du.iter_mut().zip(r) {
             *d = -v;
         }
         self.constrain(p, u, fixed, du);
+        let mut x = self.restrict_system(du);
         // (not under AutoStabilised, whose fallback GMRES on the consistent tangent would skip)
         let reuse = may_reuse
             && self.options.reuse_factor
             && self.options.tangent != Tangent::AutoStabilised;
-        if reuse && self.linear.is_factored() && self.reuse(du) {
+        if reuse && self.linear.is_factored() && self.reuse(&mut x) {
+            self.extend_correction(&x, du);
             return Ok(true);
         }
         let t = Instant::now();
-        let mut factored = self.linear.factor(&self.k);
+        let mut factored = self.linear.factor(operator(&self.k, &self.reduced));
         self.timing.factor_s += t.elapsed().as_secs_f64();
         if factored.is_err() && self.options.tangent == Tangent::Auto {
-            let rhs = du.to_vec();
+            let rhs = x.clone();
+            let a = operator(&self.k, &self.reduced);
             let t = Instant::now();
-            self.linear.factor_indefinite(&self.k)?;
+            self.linear.factor_indefinite(a)?;
             self.timing.factor_s += t.elapsed().as_secs_f64();
             self.timing.factorisations += 1;
             let t = Instant::now();
-            self.linear.solve(du);
+            self.linear.solve(&mut x);
             self.timing.solve_s += t.elapsed().as_secs_f64();
             // accepted if it solves the system to 1e-8 (a singular tangent does not)
-            let mut kx = vec![0.0; n];
-            self.k.mul_vec(du, &mut kx);
+            let mut kx = vec![0.0; x.len()];
+            a.mul_vec(&x, &mut kx);
             let err = kx
                 .iter()
                 .zip(&rhs)
@@ -416,6 +496,7 @@ impl Newton {
                 if self.options.verbose {
                     eprintln!("  tangent indefinite: LBL^T");
                 }
+                self.extend_correction(&x, du);
                 return Ok(true);
             }
         }
@@ -427,7 +508,7 @@ impl Newton {
             if self.options.verbose {
                 eprintln!("  tangent not positive definite: stabilised tangent for this iteration");
             }
-            let mut r2 = vec![0.0; n];
+            let mut r2 = vec![0.0; du.len()];
             if self
                 .assemble(p, u, TangentKind::Stabilised, &mut r2)
                 .is_err()
@@ -440,8 +521,9 @@ impl Newton {
                 *d = -v;
             }
             self.constrain(p, u, fixed, du);
+            x = self.restrict_system(du);
             let t = Instant::now();
-            factored = self.linear.factor(&self.k);
+            factored = self.linear.factor(operator(&self.k, &self.reduced));
             self.timing.factor_s += t.elapsed().as_secs_f64();
         }
         if let Err(e) = factored {
@@ -452,8 +534,9 @@ impl Newton {
         }
         self.timing.factorisations += 1;
         let t = Instant::now();
-        self.linear.solve(du);
+        self.linear.solve(&mut x);
         self.timing.solve_s += t.elapsed().as_secs_f64();
+        self.extend_correction(&x, du);
         Ok(true)
     }
 
@@ -463,7 +546,7 @@ impl Newton {
     fn reuse(&mut self, du: &mut [f64]) -> bool {
         let rhs = du.to_vec();
         let t = Instant::now();
-        let (k, linear) = (&self.k, &self.linear);
+        let (k, linear) = (operator(&self.k, &self.reduced), &self.linear);
         let report = gmres(
             &rhs,
             du,

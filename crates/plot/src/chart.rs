@@ -79,14 +79,21 @@ impl Chart {
         self
     }
 
-    /// Write the chart as PNG and SVG: `stem` gets the extensions `.png` and `.svg`.
+    /// Write the chart as PNG and SVG: `stem` gets the extensions `.png` and `.svg` (drawn
+    /// at once on two threads: the PNG's rasterisation is most of a chart's time).
     pub fn write(&self, stem: &Path) -> Result<(), PlotError> {
-        output::png(&stem.with_extension("png"), self.size, |root| {
-            self.draw(root)
-        })?;
-        output::svg(&stem.with_extension("svg"), self.size, |root| {
-            self.draw(root)
-        })
+        let (png, svg) = std::thread::scope(|scope| {
+            let png = scope.spawn(|| {
+                output::png(&stem.with_extension("png"), self.size, |root| {
+                    self.draw(root)
+                })
+            });
+            let svg = output::svg(&stem.with_extension("svg"), self.size, |root| {
+                self.draw(root)
+            });
+            (png.join().expect("the PNG thread"), svg)
+        });
+        png.and(svg)
     }
 
     /// The data range on each axis (positive values only on a log axis), padded a little.

@@ -6,7 +6,8 @@ use roadgrip_plot::{Chart, PlotError, Series};
 use std::f64::consts::TAU;
 use std::path::Path;
 
-/// Write `isotherms`, `master_curve`, `tan_delta` and `shift_factors` (.png, .svg) into `dir`.
+/// Write `isotherms`, `master_curve`, `tan_delta` and `shift_factors` (.png, .svg) into `dir`,
+/// the four charts drawn at once.
 pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
     let mut iso = Chart::new("Measured isotherms", "frequency (Hz)", "|G*| (Pa)")
         .log_x()
@@ -21,7 +22,6 @@ pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
             mark: roadgrip_plot::Mark::LineAndPoints,
         });
     }
-    iso.write(&dir.join("isotherms"))?;
 
     let (mut s, mut l, mut c, mut td) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for (k, i) in fit.isotherms.iter().enumerate() {
@@ -50,7 +50,7 @@ pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
         .collect();
     let line = |f: &dyn Fn(f64, f64) -> f64| model.iter().map(|&(x, a, b)| (x, f(a, b))).collect();
     let t_ref = fit.t_ref_c;
-    Chart::new(
+    let master = Chart::new(
         &format!("Master curve at T_ref = {t_ref} C: measured (points) and Prony model (lines)"),
         "reduced frequency (Hz)",
         "modulus (Pa)",
@@ -62,9 +62,8 @@ pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
     .with(Series::points("|G*| measured", c))
     .with(Series::line("G' model", line(&|a, _| a)))
     .with(Series::line("G'' model", line(&|_, b| b)))
-    .with(Series::line("|G*| model", line(&|a, b| a.hypot(b))))
-    .write(&dir.join("master_curve"))?;
-    Chart::new(
+    .with(Series::line("|G*| model", line(&|a, b| a.hypot(b))));
+    let tan_delta = Chart::new(
         &format!("Loss factor at T_ref = {t_ref} C"),
         "reduced frequency (Hz)",
         "tan delta (-)",
@@ -72,8 +71,7 @@ pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
     .log_x()
     .log_y()
     .with(Series::points("measured", td))
-    .with(Series::line("Prony model", line(&|a, b| b / a)))
-    .write(&dir.join("tan_delta"))?;
+    .with(Series::line("Prony model", line(&|a, b| b / a)));
 
     let temps: Vec<f64> = fit.isotherms.iter().map(|i| i.temperature_c).collect();
     let (t0, t1) = (temps[0], temps[temps.len() - 1]);
@@ -108,7 +106,22 @@ pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
                 .collect(),
         ));
     }
-    chart
-        .with(Series::line("WLF of the model", wlf_line))
-        .write(&dir.join("shift_factors"))
+    let shifts = chart.with(Series::line("WLF of the model", wlf_line));
+    let charts = [
+        (iso, "isotherms"),
+        (master, "master_curve"),
+        (tan_delta, "tan_delta"),
+        (shifts, "shift_factors"),
+    ];
+    std::thread::scope(|scope| {
+        let drawn: Vec<_> = charts
+            .iter()
+            .map(|(chart, name)| scope.spawn(move || chart.write(&dir.join(name))))
+            .collect();
+        drawn
+            .into_iter()
+            .map(|h| h.join().expect("a chart thread"))
+            .collect::<Result<Vec<()>, PlotError>>()
+    })?;
+    Ok(())
 }

@@ -3,7 +3,9 @@
 //! measure the contact patch as a Fuji-film print would show it
 //! ([`roadgrip_mechanics::patch::measure`]).
 
-use roadgrip_mechanics::load_path::{RoadControl, SolveError, Solver, StepReport, Target};
+use roadgrip_mechanics::load_path::{
+    RoadControl, SolveError, Solver, StepReport, Symmetry, Target,
+};
 use roadgrip_mechanics::newton::{Options, Timing};
 use roadgrip_mechanics::patch::measure;
 use roadgrip_mechanics::tire::TireModel;
@@ -19,6 +21,10 @@ pub struct StaticCase {
     /// Wheel loads, N, ascending.
     pub loads_n: Vec<f64>,
     pub options: Options,
+    /// Solve the corrections on half the unknowns where the tire has the half-turn symmetry
+    /// about the vertical axis (`roadgrip_mechanics::symmetry`); the results are those of the
+    /// whole tire.
+    pub half_model: bool,
 }
 
 /// Results of a static run.
@@ -33,6 +39,8 @@ pub struct StaticResult {
     pub z_road: f64,
     pub steps: Vec<(String, StepReport)>,
     pub timing: Timing,
+    /// Unknowns of the factorised system: half the model's under the half-turn symmetry.
+    pub solved_unknowns: usize,
 }
 
 /// A failed run: the error and what was reached before it.
@@ -87,7 +95,22 @@ pub fn run_static<'m>(
         error,
         reached: None,
     };
-    let mut solver = Solver::new(&tm.model, case.options.clone()).map_err(fail)?;
+    let mut solver = if case.half_model {
+        Solver::with_symmetry(&tm.model, case.options.clone())
+    } else {
+        Solver::new(&tm.model, case.options.clone())
+    }
+    .map_err(fail)?;
+    let (solved, all) = (solver.newton.solved_dofs(), tm.model.n_dofs());
+    match &solver.symmetry {
+        Symmetry::HalfTurn => log(&format!(
+            "half-turn symmetry about the vertical axis: {solved} of {all} unknowns solved"
+        )),
+        Symmetry::Broken(why) => log(&format!(
+            "no half-turn symmetry ({why}): all {all} unknowns solved"
+        )),
+        Symmetry::Full => {}
+    }
     let c = tm.model.contact.as_ref().expect("a tire model has a road");
     let (k, z0) = (c.penalty_pa_m, c.road.z0_m());
     let mut steps = Vec::new();
@@ -127,6 +150,7 @@ pub fn run_static<'m>(
         z_road: z0,
         steps,
         timing: Timing::default(),
+        solved_unknowns: solved,
     };
     // the wheel loads by exact Newton: there the contact set changes with every iteration,
     // and with reused factorisations |R| rose four times in a row and the PIARC tire's 4 kN

@@ -43,6 +43,7 @@ fn test_ccx_toy_tire_footprint_matches_roadgrip() {
             initial_increment: 0.5,
             ..Options::default()
         },
+        half_model: false,
     };
     let t = std::time::Instant::now();
     let (res, _) = run_static(&tm, &case, |_| ()).map_err(|f| f.error).unwrap();

@@ -28,6 +28,7 @@ fn test_toy_tire_inflates_and_makes_a_footprint() {
             initial_increment: 0.5,
             ..Options::default()
         },
+        half_model: false,
     };
     let t = std::time::Instant::now();
     let (res, solver) = run_static(&tm, &case, |s| eprintln!("{s}"))
@@ -91,4 +92,72 @@ fn test_toy_tire_inflates_and_makes_a_footprint() {
         "rim reaction {rim_z} N against -{w} N (free residuals {free_sum_z:.3e} N)"
     );
     assert!(free_sum_z < 1e-3 * w, "free residuals {free_sum_z} N");
+}
+
+/// The half model (the corrections solved on the dofs of the half-turn symmetry about the
+/// vertical axis) against the whole tire on all its unknowns: the same footprint, and the
+/// whole tire's own solution is the symmetric field u(Q X) = Q u(X) the half model assumes.
+#[test]
+fn test_the_half_model_of_the_toy_tire_gives_the_whole_tires_footprint() {
+    use roadgrip_mechanics::load_path::Symmetry;
+    let mesh = ToyTire::default().mesh();
+    let mats = TireMaterials::from_mesh(&mesh, NeoHooke::from_g_nu(1.9e6, 0.45));
+    let tm = TireModel::build(&mesh, &mats, "toy").unwrap();
+    let run = |half_model: bool| {
+        let case = StaticCase {
+            inflation_pa: 2.0e5,
+            loads_n: vec![300.0],
+            options: Options {
+                initial_increment: 0.5,
+                tolerance: 1e-8,
+                ..Options::default()
+            },
+            half_model,
+        };
+        let (res, solver) = run_static(&tm, &case, |s| eprintln!("{s}"))
+            .map_err(|f| f.error)
+            .unwrap();
+        (res, solver.symmetry.clone())
+    };
+    let (full, full_symmetry) = run(false);
+    let (half, half_symmetry) = run(true);
+    assert_eq!(full_symmetry, Symmetry::Full);
+    assert_eq!(half_symmetry, Symmetry::HalfTurn);
+    let n = tm.model.n_dofs();
+    assert_eq!(full.solved_unknowns, n);
+    assert!(
+        half.solved_unknowns <= n / 2 + 1000,
+        "{} of {n} unknowns",
+        half.solved_unknowns
+    );
+    // the same print: Newton stops both at 1e-8 of the force scale
+    let (a, b) = (&full.points[0], &half.points[0]);
+    for (what, x, y) in [
+        ("deflection", a.deflection_m, b.deflection_m),
+        ("length", a.length_m, b.length_m),
+        ("width", a.width_m, b.width_m),
+        ("area", a.area_m2, b.area_m2),
+    ] {
+        assert!(
+            (x - y).abs() <= 1e-6 * x.abs(),
+            "{what}: whole tire {x}, half model {y}"
+        );
+    }
+    // the whole tire's displacement field has the symmetry: each node's image moves by Q u
+    let nodes = &tm.model.nodes;
+    let u_max = full.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let mut worst = 0.0f64;
+    for (i, p) in nodes.iter().enumerate() {
+        let j = nodes
+            .iter()
+            .position(|q| (q[0] + p[0]).abs() + (q[1] + p[1]).abs() + (q[2] - p[2]).abs() < 1e-9)
+            .expect("every node of the toy tire has an image");
+        for (c, s) in [-1.0, -1.0, 1.0].into_iter().enumerate() {
+            worst = worst.max((full.u[3 * j + c] - s * full.u[3 * i + c]).abs());
+        }
+    }
+    assert!(
+        worst <= 1e-6 * u_max,
+        "the whole tire's solution departs from the symmetry by {worst:.3e} m (max |u| {u_max:.3e} m)"
+    );
 }

@@ -58,6 +58,10 @@ pub struct CaseArgs {
     /// Factorise the consistent (unsymmetric) tangent with LU instead of Cholesky.
     #[arg(long)]
     pub lu: bool,
+    /// Solve on all the unknowns even where the tire's half-turn symmetry about the vertical
+    /// axis would halve them (a cross-check of the half model; slower).
+    #[arg(long)]
+    pub full_model: bool,
 }
 
 impl CaseArgs {
@@ -88,6 +92,7 @@ impl CaseArgs {
             out: Some(out),
             quiet: false,
             lu: false,
+            full_model: false,
         }
     }
 }
@@ -183,6 +188,7 @@ impl CaseArgs {
             contact_segments: self.contact_segments,
             quiet: self.quiet,
             lu: self.lu,
+            full_model: self.full_model,
         };
         Ok((case, out))
     }

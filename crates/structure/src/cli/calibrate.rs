@@ -130,6 +130,7 @@ pub(super) fn calibrate(a: &CalibrateArgs, mesher: Option<&dyn Mesher>) -> Resul
                         inflation_pa: r.pressure,
                         loads_n: vec![load],
                         options: options(c),
+                        half_model: !c.full_model,
                     };
                     let trial = format!(
                         "tread width {:.1} mm, crown radius {:.1} mm, E_ply {:.0} MPa, E_belt {:.0} MPa",

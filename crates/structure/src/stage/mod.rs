@@ -52,6 +52,9 @@ pub struct Case {
     pub quiet: bool,
     /// Factorise the consistent (unsymmetric) tangent with LU instead of Cholesky.
     pub lu: bool,
+    /// Solve on all the unknowns even where the half-turn symmetry would halve them
+    /// (`roadgrip_mechanics::symmetry`; a cross-check of the half model).
+    pub full_model: bool,
 }
 
 impl Case {
@@ -70,6 +73,7 @@ impl Case {
             contact_segments: None,
             quiet: false,
             lu: false,
+            full_model: false,
         }
     }
 

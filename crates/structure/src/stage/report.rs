@@ -28,6 +28,7 @@ pub(crate) fn static_summary(
         .num("inflation_pressure", pressure / 1e3, "kPa")
         .num("rubber_shear_modulus", rubber_g / 1e6, "MPa")
         .num("unknowns", tm.model.n_dofs() as f64, "-")
+        .num("solved_unknowns", res.solved_unknowns as f64, "-")
         .num(
             "newton_iterations",
             res.steps.iter().map(|s| s.1.iterations).sum::<usize>() as f64,

@@ -54,7 +54,9 @@ pub(crate) fn static_run(
         inflation_pa: r.pressure,
         loads_n: loads,
         options: options(c),
+        half_model: !c.full_model,
     };
+    prov.parameter("half_model", case.half_model);
     let state_path = out.join("footprint.ron");
     // the mesh the footprint belongs to, beside it, so a later stage rebuilds the same model
     write_document(
@@ -91,6 +93,7 @@ pub(crate) fn static_run(
                 z_road: 0.0,
                 steps: vec![],
                 timing: Default::default(),
+                solved_unknowns: 0,
             });
             let doc = document(&res, vec![]);
             write_document(
