@@ -13,7 +13,7 @@
 
 use crate::assembly::{LoadAt, System};
 use crate::model::Model;
-use crate::newton::{Failure, Newton, Options, Problem, TangentKind, Timing};
+use crate::newton::{Failure, Newton, Options, Ordering, Problem, TangentKind, Timing};
 use crate::symmetry::half_turn;
 use roadgrip_fem::sparse::{CscMatrix, Reduction, SolverError};
 
@@ -180,29 +180,29 @@ impl<'m> Solver<'m> {
     fn build(model: &'m Model, options: Options, symmetric: bool) -> Result<Self, SolveError> {
         let t = std::time::Instant::now();
         let system = System::new(model);
-        let ties = if symmetric {
-            Some(half_turn(model))
+        // the reduction of the half-turn symmetry, or why the solver goes without it
+        let reduction = if !symmetric {
+            Err(None)
+        } else if options.ordering != Ordering::Amd {
+            Err(Some(
+                "the nested-dissection ordering orders nodes, not the reduced dofs".to_string(),
+            ))
         } else {
-            None
+            half_turn(model)
+                .and_then(|ties| Reduction::new(&system.pattern, &ties))
+                .map_err(Some)
         };
-        let (mut newton, symmetry) = match ties {
-            Some(Ok(ties)) => {
-                let reduction =
-                    Reduction::new(&system.pattern, &ties).map_err(SolverError::Symbolic)?;
-                (
-                    Newton::reduced(&system.pattern, reduction, options)?,
-                    Symmetry::HalfTurn,
-                )
-            }
-            other => {
+        let (mut newton, symmetry) = match reduction {
+            Ok(reduction) => (
+                Newton::reduced(&system.pattern, reduction, options)?,
+                Symmetry::HalfTurn,
+            ),
+            Err(why) => {
                 let mut coords = model.nodes.clone();
                 if model.road_node().is_some() {
                     coords.push([f64::NAN; 3]); // the road node goes last
                 }
-                let symmetry = match other {
-                    Some(Err(why)) => Symmetry::Broken(why),
-                    _ => Symmetry::Full,
-                };
+                let symmetry = why.map_or(Symmetry::Full, Symmetry::Broken);
                 (Newton::new(&system.pattern, &coords, options)?, symmetry)
             }
         };

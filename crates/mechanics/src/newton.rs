@@ -540,16 +540,16 @@ impl Newton {
         Ok(true)
     }
 
-    /// K du = rhs (`du` holds rhs on entry) by GMRES preconditioned with the last
-    /// factorisation; true if it converged (then `du` is the solution), otherwise `du` holds
-    /// rhs again.
-    fn reuse(&mut self, du: &mut [f64]) -> bool {
-        let rhs = du.to_vec();
+    /// A x = rhs (`x` holds rhs on entry; A the tangent, or its reduction under
+    /// [`Newton::reduced`]) by GMRES preconditioned with the last factorisation; true if it
+    /// converged (then `x` is the solution), otherwise `x` holds rhs again.
+    fn reuse(&mut self, x: &mut [f64]) -> bool {
+        let rhs = x.to_vec();
         let t = Instant::now();
         let (k, linear) = (operator(&self.k, &self.reduced), &self.linear);
         let report = gmres(
             &rhs,
-            du,
+            x,
             |v, out| k.mul_vec(v, out),
             |v, out| {
                 out.copy_from_slice(v);
@@ -561,7 +561,7 @@ impl Newton {
         );
         self.timing.solve_s += t.elapsed().as_secs_f64();
         self.timing.reuse_products += report.iterations;
-        let usable = report.converged && du.iter().all(|v| v.is_finite());
+        let usable = report.converged && x.iter().all(|v| v.is_finite());
         if self.options.verbose {
             eprintln!(
                 "  {} factorisation: GMRES {} products to {:.1e}{}",
@@ -575,7 +575,7 @@ impl Newton {
             self.timing.reuses += 1;
         } else {
             self.timing.reuse_failures += 1;
-            du.copy_from_slice(&rhs);
+            x.copy_from_slice(&rhs);
         }
         usable
     }

@@ -13,7 +13,7 @@
 //! does a mesh that is not its own image. [`half_turn`] checks every part of the model and
 //! says what breaks it.
 
-use crate::model::{FibreReference, Model};
+use crate::model::{Model, Solid};
 use crate::road::Road;
 use roadgrip_fem::shape::{Quad4, Reference};
 use roadgrip_fem::solid::tensor::{cross, norm};
@@ -62,10 +62,21 @@ fn image_nodes(nodes: &[[f64; 3]], tol: f64) -> Result<Vec<u32>, String> {
             Some(j) => out.push(j),
             None => {
                 return Err(format!(
-                    "node {i} at ({:.4}, {:.4}, {:.4}) m has no image at ({:.4}, {:.4}, {:.4}) m",
+                    "node {i} at ({:.6}, {:.6}, {:.6}) m has no image within {tol:.1e} m of \
+                     ({:.6}, {:.6}, {:.6}) m",
                     p[0], p[1], p[2], q[0], q[1], q[2]
                 ))
             }
+        }
+    }
+    // the half turn is an involution: a node is the image of its image (coincident nodes
+    // would map two nodes onto one)
+    for (i, &j) in out.iter().enumerate() {
+        if out[j as usize] as usize != i {
+            return Err(format!(
+                "nodes {i} and {} have the same image, node {j} (coincident nodes)",
+                out[j as usize]
+            ));
         }
     }
     Ok(out)
@@ -78,6 +89,29 @@ fn sorted<const N: usize>(ids: &[u32], map: impl Fn(u32) -> u32) -> [u32; N] {
     }
     k.sort_unstable();
     k
+}
+
+/// A face's nodes in their cyclic order from the smallest, the sense kept: the key of an
+/// oriented face (the half turn, a rotation, keeps the sense of the image's nodes).
+fn cyclic(ids: &[u32], map: impl Fn(u32) -> u32) -> [u32; 4] {
+    let mapped: Vec<u32> = ids.iter().map(|&i| map(i)).collect();
+    let start = (0..mapped.len())
+        .min_by_key(|&k| mapped[k])
+        .expect("a face has nodes");
+    let mut k = [u32::MAX; 4];
+    for (a, slot) in k.iter_mut().enumerate().take(mapped.len()) {
+        *slot = mapped[(start + a) % mapped.len()];
+    }
+    k
+}
+
+/// How often each key occurs.
+fn counts<K: std::hash::Hash + Eq>(keys: impl Iterator<Item = K>) -> HashMap<K, usize> {
+    let mut c = HashMap::new();
+    for k in keys {
+        *c.entry(k).or_insert(0) += 1;
+    }
+    c
 }
 
 /// The dof ties of the half-turn symmetry of `model` (one per dof, [`Model::n_dofs`]), or
@@ -93,41 +127,42 @@ pub fn half_turn(model: &Model) -> Result<Vec<Tie>, String> {
     let tol = 1e-7 * extent.max(1e-3);
     let img = image_nodes(&model.nodes, tol)?;
     let map = |i: u32| img[i as usize];
-    // the elements, with their material
-    let solids: HashMap<[u32; 8], u16> = model
-        .solids
-        .iter()
-        .zip(&model.solid_material)
-        .map(|(s, &m)| (sorted::<8>(s.nodes(), |i| i), m))
-        .collect();
-    for (e, (s, m)) in model.solids.iter().zip(&model.solid_material).enumerate() {
-        if solids.get(&sorted::<8>(s.nodes(), map)) != Some(m) {
+    // the elements with their material, each as often as its image
+    let solid_key = |s: &Solid, m: u16, f: &dyn Fn(u32) -> u32| (sorted::<8>(s.nodes(), f), m);
+    let solids = counts(
+        model
+            .solids
+            .iter()
+            .zip(&model.solid_material)
+            .map(|(s, &m)| solid_key(s, m, &|i| i)),
+    );
+    for (e, (s, &m)) in model.solids.iter().zip(&model.solid_material).enumerate() {
+        if solids.get(&solid_key(s, m, &map)) != solids.get(&solid_key(s, m, &|i| i)) {
             return Err(format!(
-                "solid {e} has no image of the same material in the mesh"
+                "solid {e} (material {m}) has no image of the same material in the mesh"
             ));
         }
     }
-    // the cords: the image membrane of the same layer (layers may share a surface) has the
-    // image of the cord (a line: either sense)
-    let membranes: HashMap<([u32; 4], usize), usize> = model
-        .membranes
-        .iter()
-        .enumerate()
-        .map(|(k, mb)| ((sorted::<4>(&mb.nodes, |i| i), mb.layer), k))
-        .collect();
+    // the cords: the membranes of a layer on the image's nodes (layers may share a surface),
+    // as many as on its own, one with the image of its cord (a line: either sense); the cord
+    // is checked at the centre, the reference direction being Q-equivariant everywhere
+    let mut membranes: HashMap<([u32; 4], usize), Vec<usize>> = HashMap::new();
+    for (k, mb) in model.membranes.iter().enumerate() {
+        membranes
+            .entry((sorted::<4>(&mb.nodes, |i| i), mb.layer))
+            .or_default()
+            .push(k);
+    }
     let centre = Quad4::eval(&[0.0, 0.0]);
     let cord = |k: usize| {
         let mb = &model.membranes[k];
         let x0 = mb.nodes.map(|i| model.nodes[i as usize]);
         let (g1, g2, p) = surface_basis(&x0, &centre);
-        let reference = match model.fibre_reference {
-            FibreReference::Circumferential => FibreReference::Circumferential.at(&p),
-            FibreReference::Fixed(d) => d,
-        };
-        fibre_direction(&g1, &g2, &reference, mb.angle_rad)
+        fibre_direction(&g1, &g2, &model.fibre_reference.at(&p), mb.angle_rad)
     };
     for (k, mb) in model.membranes.iter().enumerate() {
-        let Some(&j) = membranes.get(&(sorted::<4>(&mb.nodes, map), mb.layer)) else {
+        let own = membranes[&(sorted::<4>(&mb.nodes, |i| i), mb.layer)].len();
+        let Some(images) = membranes.get(&(sorted::<4>(&mb.nodes, map), mb.layer)) else {
             return Err(format!(
                 "membrane {k} (layer {}) has no image in its layer",
                 mb.layer
@@ -135,21 +170,26 @@ pub fn half_turn(model: &Model) -> Result<Vec<Tie>, String> {
         };
         let a = cord(k);
         let qa = [SIGN[0] * a[0], SIGN[1] * a[1], SIGN[2] * a[2]];
-        if norm(&cross(&qa, &cord(j))) > 1e-6 {
+        let parallel = |j: &usize| norm(&cross(&qa, &cord(*j))) <= 1e-6;
+        if images.len() != own || !images.iter().any(parallel) {
             return Err(format!(
-                "membrane {k} (layer {}): the cords of its image {j} are not the image of its cords",
+                "membrane {k} (layer {}): the cords of its image are not the image of its cords",
                 mb.layer
             ));
         }
     }
-    let faces: std::collections::HashSet<[u32; 4]> = model
-        .pressure_faces
-        .iter()
-        .map(|f| sorted::<4>(f.nodes(), |i| i))
-        .collect();
+    // the pressure faces, oriented, each as often as its image
+    let faces = counts(
+        model
+            .pressure_faces
+            .iter()
+            .map(|f| cyclic(f.nodes(), |i| i)),
+    );
     for (k, f) in model.pressure_faces.iter().enumerate() {
-        if !faces.contains(&sorted::<4>(f.nodes(), map)) {
-            return Err(format!("pressure face {k} has no image"));
+        if faces.get(&cyclic(f.nodes(), map)) != faces.get(&cyclic(f.nodes(), |i| i)) {
+            return Err(format!(
+                "pressure face {k} has no image of the same orientation"
+            ));
         }
     }
     let n_mesh = model.nodes.len();
@@ -181,16 +221,16 @@ pub fn half_turn(model: &Model) -> Result<Vec<Tie>, String> {
         if !matches!(c.road, Road::Plane { .. }) {
             return Err("the road is not a plane".into());
         }
-        let area: HashMap<u32, f64> = c
-            .nodes
-            .iter()
-            .copied()
-            .zip(c.areas.iter().copied())
-            .collect();
+        let mut area: HashMap<u32, Vec<f64>> = HashMap::new();
         for (&n, &a) in c.nodes.iter().zip(&c.areas) {
+            area.entry(n).or_default().push(a);
+        }
+        for (&n, &a) in c.nodes.iter().zip(&c.areas) {
+            let same = |b: &f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
+            let own = area[&n].len();
             if !area
                 .get(&map(n))
-                .is_some_and(|&b| (a - b).abs() <= 1e-9 * a.abs().max(b.abs()))
+                .is_some_and(|b| b.len() == own && b.iter().any(same))
             {
                 return Err(format!("contact node {n} has no image of the same area"));
             }
@@ -244,6 +284,7 @@ pub fn half_turn(model: &Model) -> Result<Vec<Tie>, String> {
 mod tests {
     use super::*;
     use crate::contact::Friction;
+    use crate::model::Face;
     use crate::tire::{TireMaterials, TireModel};
     use crate::toy::ToyTire;
     use roadgrip_fem::solid::NeoHooke;
@@ -317,6 +358,20 @@ mod tests {
         let why = broken(&|m| m.fixed.push((3 * 7, 1e-3)));
         assert!(why.contains("prescribed"), "{why}");
         let why = broken(&|m| m.solid_material[3] = 1);
-        assert!(why.contains("solid 3"), "{why}");
+        assert!(why.contains("has no image of the same material"), "{why}");
+        // a pressure face turned inside out on one side
+        let why = broken(&|m| {
+            m.pressure_faces[2] = match m.pressure_faces[2] {
+                Face::Quad([a, b, c, d]) => Face::Quad([a, d, c, b]),
+                Face::Tri([a, b, c]) => Face::Tri([a, c, b]),
+            };
+        });
+        assert!(why.contains("pressure face"), "{why}");
+        // a solid given twice
+        let why = broken(&|m| {
+            m.solids.push(m.solids[0]);
+            m.solid_material.push(m.solid_material[0]);
+        });
+        assert!(why.contains("no image of the same material"), "{why}");
     }
 }

@@ -91,7 +91,8 @@ impl Chart {
             let svg = output::svg(&stem.with_extension("svg"), self.size, |root| {
                 self.draw(root)
             });
-            (png.join().expect("the PNG thread"), svg)
+            let png = png.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
+            (png, svg)
         });
         png.and(svg)
     }

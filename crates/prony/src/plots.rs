@@ -120,7 +120,7 @@ pub fn write_plots(dir: &Path, fit: &Fit) -> Result<(), PlotError> {
             .collect();
         drawn
             .into_iter()
-            .map(|h| h.join().expect("a chart thread"))
+            .map(|h| h.join().unwrap_or_else(|e| std::panic::resume_unwind(e)))
             .collect::<Result<Vec<()>, PlotError>>()
     })?;
     Ok(())

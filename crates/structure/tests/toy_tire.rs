@@ -9,7 +9,7 @@
 
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_mechanics::assembly::LoadAt;
-use roadgrip_mechanics::newton::Options;
+use roadgrip_mechanics::newton::{Options, Tangent};
 use roadgrip_mechanics::newton::TangentKind;
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_mechanics::toy::ToyTire;
@@ -107,7 +107,11 @@ fn test_the_half_model_of_the_toy_tire_gives_the_whole_tires_footprint() {
         let case = StaticCase {
             inflation_pa: 2.0e5,
             loads_n: vec![300.0],
+            // the static stage's solver: LBL^T where the tangent is indefinite, GMRES on an
+            // earlier factorisation while it converges (both on the reduced system here)
             options: Options {
+                tangent: Tangent::Auto,
+                reuse_factor: true,
                 initial_increment: 0.5,
                 tolerance: 1e-8,
                 ..Options::default()
@@ -125,10 +129,20 @@ fn test_the_half_model_of_the_toy_tire_gives_the_whole_tires_footprint() {
     assert_eq!(half_symmetry, Symmetry::HalfTurn);
     let n = tm.model.n_dofs();
     assert_eq!(full.solved_unknowns, n);
+    // a pair of image nodes shares three dofs, a node on the axis and the road keep one of
+    // three
+    let on_axis = tm
+        .model
+        .nodes
+        .iter()
+        .filter(|p| p[0].abs() < 1e-9 && p[1].abs() < 1e-9)
+        .count()
+        + 1;
+    assert_eq!(half.solved_unknowns, (n - 3 * on_axis) / 2 + on_axis);
     assert!(
-        half.solved_unknowns <= n / 2 + 1000,
-        "{} of {n} unknowns",
-        half.solved_unknowns
+        half.timing.reuses + half.timing.reuse_failures > 0,
+        "the reduced GMRES was not tried: {:?}",
+        half.timing
     );
     // the same print: Newton stops both at 1e-8 of the force scale
     let (a, b) = (&full.points[0], &half.points[0]);
@@ -143,9 +157,19 @@ fn test_the_half_model_of_the_toy_tire_gives_the_whole_tires_footprint() {
             "{what}: whole tire {x}, half model {y}"
         );
     }
+    // the same displacements everywhere
+    let u_max = full.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let apart = full
+        .u
+        .iter()
+        .zip(&half.u)
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    assert!(
+        apart <= 1e-6 * u_max,
+        "the half model's displacements differ by {apart:.3e} m (max |u| {u_max:.3e} m)"
+    );
     // the whole tire's displacement field has the symmetry: each node's image moves by Q u
     let nodes = &tm.model.nodes;
-    let u_max = full.u.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let mut worst = 0.0f64;
     for (i, p) in nodes.iter().enumerate() {
         let j = nodes

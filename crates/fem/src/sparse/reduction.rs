@@ -25,15 +25,17 @@ pub struct Reduction {
     sign: Vec<f64>,
     /// The pattern of T^T K T.
     pub pattern: Arc<SparsityPattern>,
-    /// Per stored entry of the full pattern: where its value goes in the reduced values and
-    /// with which coefficient c_row c_col (0 where either dof is tied to zero).
-    scatter: Vec<(u32, f64)>,
+    /// Per stored entry of the full pattern: where its value goes in the reduced values (its
+    /// coefficient is c_row c_col, 0 where either dof is tied to zero).
+    scatter: Vec<u32>,
+    /// The full pattern's column pointers and row indices, for the coefficients.
+    full: Arc<SparsityPattern>,
 }
 
 impl Reduction {
     /// The reduction of `full` by `ties` (one per full dof; the reduced dofs `0..m` each tied
     /// to at least one full dof). Errors name the first bad tie.
-    pub fn new(full: &SparsityPattern, ties: &[Tie]) -> Result<Self, String> {
+    pub fn new(full: &Arc<SparsityPattern>, ties: &[Tie]) -> Result<Self, String> {
         if ties.len() != full.n {
             return Err(format!(
                 "{} ties for a pattern of {} dofs",
@@ -49,6 +51,9 @@ impl Reduction {
             })
             .max()
             .unwrap_or(0);
+        if m > u32::MAX as usize {
+            return Err(format!("{m} reduced dofs: more than 2^32"));
+        }
         let mut used = vec![false; m];
         let mut target = Vec::with_capacity(full.n);
         let mut sign = Vec::with_capacity(full.n);
@@ -95,6 +100,9 @@ impl Reduction {
             col_ptr.push(row_idx.len());
         }
         drop(columns);
+        if row_idx.len() > u32::MAX as usize {
+            return Err("the reduced pattern has more than 2^32 entries".into());
+        }
         let pattern = SparsityPattern {
             n: m,
             col_ptr,
@@ -105,23 +113,20 @@ impl Reduction {
             for &row in &full.row_idx[full.col_ptr[col]..full.col_ptr[col + 1]] {
                 let (gr, gc) = (target[row], target[col]);
                 scatter.push(if gr == u32::MAX || gc == u32::MAX {
-                    (0, 0.0)
+                    0 // its coefficient is 0
                 } else {
-                    let p = pattern
+                    pattern
                         .position(gr as usize, gc as usize)
-                        .expect("the image of a stored entry");
-                    (p as u32, sign[row] * sign[col])
+                        .expect("the image of a stored entry") as u32
                 });
             }
-        }
-        if pattern.nnz() > u32::MAX as usize {
-            return Err("the reduced pattern has more than 2^32 entries".into());
         }
         Ok(Reduction {
             target,
             sign,
             pattern: Arc::new(pattern),
             scatter,
+            full: full.clone(),
         })
     }
 
@@ -130,12 +135,20 @@ impl Reduction {
         self.pattern.n
     }
 
-    /// K_r = T^T K T (`k` on the full pattern, `out` on [`Reduction::pattern`]).
+    /// K_r = T^T K T, (K_r)_gh = sum over a -> g, b -> h of c_a c_b K_ab (`k` on the full
+    /// pattern, `out` on [`Reduction::pattern`]).
     pub fn reduce(&self, k: &CscMatrix, out: &mut CscMatrix) {
+        let f = &self.full;
         debug_assert_eq!(k.values.len(), self.scatter.len());
         out.fill_zero();
-        for (&(p, c), &v) in self.scatter.iter().zip(&k.values) {
-            out.values[p as usize] += c * v;
+        for col in 0..f.n {
+            let c = self.sign[col];
+            if c == 0.0 {
+                continue;
+            }
+            for e in f.col_ptr[col]..f.col_ptr[col + 1] {
+                out.values[self.scatter[e] as usize] += c * self.sign[f.row_idx[e]] * k.values[e];
+            }
         }
     }
 
