@@ -243,14 +243,7 @@ pub fn half_turn(model: &Model) -> Result<Vec<Tie>, String> {
     for i in 0..n_mesh {
         let j = img[i] as usize;
         if j == i {
-            ties.extend([
-                Tie::Zero,
-                Tie::Zero,
-                Tie::To {
-                    reduced: next,
-                    sign: 1.0,
-                },
-            ]);
+            ties.extend(on_axis(next));
             next += 1;
         } else if first[j] != u32::MAX {
             let g = first[j] as usize;
@@ -268,16 +261,15 @@ pub fn half_turn(model: &Model) -> Result<Vec<Tie>, String> {
         }
     }
     if model.road_node().is_some() {
-        ties.extend([
-            Tie::Zero,
-            Tie::Zero,
-            Tie::To {
-                reduced: next,
-                sign: 1.0,
-            },
-        ]);
+        ties.extend(on_axis(next));
     }
     Ok(ties)
+}
+
+/// The ties of a node on the axis (its own image): x and y held at zero, z the reduced dof
+/// `reduced`.
+fn on_axis(reduced: usize) -> [Tie; 3] {
+    [Tie::Zero, Tie::Zero, Tie::To { reduced, sign: 1.0 }]
 }
 
 #[cfg(test)]

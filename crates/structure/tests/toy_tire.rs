@@ -9,8 +9,8 @@
 
 use roadgrip_fem::solid::NeoHooke;
 use roadgrip_mechanics::assembly::LoadAt;
-use roadgrip_mechanics::newton::{Options, Tangent};
 use roadgrip_mechanics::newton::TangentKind;
+use roadgrip_mechanics::newton::{Options, Tangent};
 use roadgrip_mechanics::tire::{TireMaterials, TireModel};
 use roadgrip_mechanics::toy::ToyTire;
 use roadgrip_structure::footprint::{run_static, StaticCase};

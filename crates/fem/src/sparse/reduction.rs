@@ -227,6 +227,16 @@ mod tests {
         u
     }
 
+    /// The full and the reduced solution agree to round-off.
+    fn same(full: &[f64], half: &[f64]) {
+        for (a, h) in full.iter().zip(half) {
+            assert!(
+                (a - h).abs() <= 1e-12 * a.abs().max(1.0),
+                "{full:?} vs {half:?}"
+            );
+        }
+    }
+
     #[test]
     fn test_the_reduced_solve_of_a_symmetric_load_is_the_full_solve() {
         let k = chain();
@@ -237,14 +247,7 @@ mod tests {
             })
             .collect();
         let b = [1.0, -2.0, 0.5, 0.5, -2.0, 1.0];
-        let full = solve_full(&k, &b);
-        let half = solve_reduced(&k, &b, &even);
-        for (a, h) in full.iter().zip(&half) {
-            assert!(
-                (a - h).abs() <= 1e-12 * a.abs().max(1.0),
-                "{full:?} vs {half:?}"
-            );
-        }
+        same(&solve_full(&k, &b), &solve_reduced(&k, &b, &even));
         // an antisymmetric load under antisymmetric ties, the middle spring's nodes opposite
         let odd: Vec<Tie> = (0..6)
             .map(|i: usize| Tie::To {
@@ -253,14 +256,7 @@ mod tests {
             })
             .collect();
         let b = [1.0, -2.0, 0.5, -0.5, 2.0, -1.0];
-        let full = solve_full(&k, &b);
-        let half = solve_reduced(&k, &b, &odd);
-        for (a, h) in full.iter().zip(&half) {
-            assert!(
-                (a - h).abs() <= 1e-12 * a.abs().max(1.0),
-                "{full:?} vs {half:?}"
-            );
-        }
+        same(&solve_full(&k, &b), &solve_reduced(&k, &b, &odd));
     }
 
     #[test]
