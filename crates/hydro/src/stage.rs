@@ -90,30 +90,36 @@ fn plot_empirical(inp: &Inputs, out: &Path) -> Result<(), Error> {
             })
             .collect::<Vec<_>>()
     };
+    // one line per model that predicts along the axis
+    let lines =
+        |mut chart: Chart, names: &[&str], vary: &dyn Fn(f64) -> Inputs, xs: &[f64], scale: f64| {
+            for name in names {
+                let pts = curve(name, vary, xs, scale);
+                if !pts.is_empty() {
+                    chart = chart.with(Series::line(name, pts));
+                }
+            }
+            chart
+        };
     let pressures: Vec<f64> = (0..=30).map(|i| 100e3 + 10e3 * i as f64).collect();
     let by_p = |p: f64| Inputs {
         pressure_pa: p,
         ..inp.clone()
     };
-    let mut chart = Chart::new(
+    let chart = Chart::new(
         "Hydroplaning speed vs inflation pressure",
         "inflation pressure (kPa)",
         "hydroplaning speed (km/h)",
     );
-    for name in [
+    let names = [
         "nasa_rolling",
         "nasa_locked",
         "lift_balance_cl_0.7",
         "horne_far",
         "horne_spindown",
         "gallaway_1979",
-    ] {
-        let pts = curve(name, &by_p, &pressures, 1e-3);
-        if !pts.is_empty() {
-            chart = chart.with(Series::line(name, pts));
-        }
-    }
-    chart.write(&out.join("speed_vs_pressure"))?;
+    ];
+    lines(chart, &names, &by_p, &pressures, 1e-3).write(&out.join("speed_vs_pressure"))?;
     let depths: Vec<f64> = (0..=40).map(|i| 0.5e-3 + 0.25e-3 * i as f64).collect();
     let by_t = |t: f64| Inputs {
         water_depth_m: Some(t),
@@ -121,23 +127,18 @@ fn plot_empirical(inp: &Inputs, out: &Path) -> Result<(), Error> {
         tread_depth_m: inp.tread_depth_m.or(Some(8e-3)),
         ..inp.clone()
     };
-    let mut chart = Chart::new(
+    let chart = Chart::new(
         "Hydroplaning speed vs water depth (MTD, tread depth as given or 1 mm, 8 mm)",
         "water film thickness (mm)",
         "hydroplaning speed (km/h)",
     );
-    for name in [
+    let names = [
         "nasa_rolling",
         "agarwal_henry",
         "huebner",
         "gallaway_1979",
         "pavdrn",
-    ] {
-        let pts = curve(name, &by_t, &depths, 1e3);
-        if !pts.is_empty() {
-            chart = chart.with(Series::line(name, pts));
-        }
-    }
-    chart.write(&out.join("speed_vs_water_depth"))?;
+    ];
+    lines(chart, &names, &by_t, &depths, 1e3).write(&out.join("speed_vs_water_depth"))?;
     Ok(())
 }

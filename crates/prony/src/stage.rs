@@ -49,7 +49,8 @@ pub struct Config {
     /// Points within this temperature difference are one isotherm when there is no Set
     /// column, K.
     pub temperature_tolerance_k: f64,
-    /// The fit (its `shift_factors` are read from [`Config::shift_factors`] by [`run`]).
+    /// The fit (its `shift_factors` must be empty: [`run`] reads them from
+    /// [`Config::shift_factors`]).
     pub fit: FitOptions,
     /// Material name in the state file and the cards.
     pub material_name: String,
@@ -127,6 +128,13 @@ impl Config {
                     format!("must be a finite modulus >= 0 Pa, found {v}"),
                 ));
             }
+        }
+        if f.shift_factors.is_some() {
+            // one way in, so the provenance records the file the shifts came from
+            return Err(Error::option(
+                "--shift-factors",
+                "give the shift factors as a file (Config::shift_factors), not as a table in the fit options",
+            ));
         }
         let t = self.temperature_tolerance_k;
         if t.is_nan() || t < 0.0 {

@@ -104,6 +104,15 @@ fn test_the_typed_config_refuses_impossible_options_naming_the_flag() {
             },
             "--tref",
         ),
+        (
+            // a shift table in the fit options would bypass the file the provenance records
+            {
+                let mut c = base.clone();
+                c.fit.shift_factors = Some(("table".into(), vec![(20.0, 0.0), (40.0, -1.0)]));
+                c
+            },
+            "--shift-factors",
+        ),
     ];
     for (k, (cfg, flag)) in cases.iter().enumerate() {
         let out = dir.join(format!("case-{k}"));
