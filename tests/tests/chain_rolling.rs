@@ -15,6 +15,7 @@ use roadgrip_state::heat_source::{HeatSource, SourceOrigin};
 use roadgrip_state::material::Material;
 use roadgrip_state::operating::Operating;
 use roadgrip_state::rolling::{PointResult, Rolling};
+use roadgrip_state::tire_mesh::TireMesh;
 use roadgrip_state::{read_document, write_document, RunOutcome};
 use std::path::{Path, PathBuf};
 
@@ -171,6 +172,28 @@ fn transient_over_sma(dir: &Path, rolling: &Path, mesh: &Path) {
     assert_eq!(doc.provenance.outcome, RunOutcome::Completed);
     let st = doc.payload;
     let tr = st.transient.as_ref().expect("a transient record");
+    // the run's own mesh, revolved again fine over the arc the tire turns through, written
+    // beside the state, which names it; the steady state's mesh is fine over the patch only
+    let steady = read_document::<Rolling>(rolling).unwrap().payload;
+    let planes = |path: &Path| {
+        let m = read_document::<TireMesh>(path).unwrap().payload;
+        let m3 = m.mesh3d.unwrap();
+        (m3.section_angles_rad.len(), m3.nodes.len(), m3.cells.len())
+    };
+    let steady_dir = rolling.parent().unwrap();
+    let (steady_planes, _, _) = planes(&steady_dir.join(&steady.mesh_file));
+    let run_mesh = out.join("tire_mesh.ron");
+    let (run_planes, run_nodes, run_cells) = planes(&run_mesh);
+    assert!(
+        run_planes > steady_planes,
+        "{run_planes} planes against {steady_planes}"
+    );
+    assert_eq!(
+        Path::new(&st.mesh_file),
+        std::fs::canonicalize(&run_mesh).unwrap()
+    );
+    assert_eq!(st.deformed_nodes_m.len(), run_nodes);
+    assert_eq!(tr.elements, run_cells);
     // the load held by the servo, the energy account closed, braking friction below mu
     assert!(
         (st.result.wrench.fz_n / LOAD_N - 1.0).abs() < 0.1,

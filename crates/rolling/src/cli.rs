@@ -72,6 +72,10 @@ pub struct TransientArgs {
     /// VTU frames of the tire over the texture (6).
     #[arg(long, default_value_t = 6)]
     pub frames: usize,
+    /// Roll the steady state's own mesh instead of one revolved again fine over the arc the
+    /// run turns through (its fine arc then leaves the patch after about 25 deg of roll).
+    #[arg(long)]
+    pub steady_mesh: bool,
     /// No progress lines on stderr.
     #[arg(long)]
     pub quiet: bool,
@@ -106,6 +110,7 @@ impl TransientArgs {
         cfg.servo_time_s = q(&self.servo_time, Dimension::Time, "--servo-time")?;
         cfg.max_energy_error = self.max_energy_error;
         cfg.frames = self.frames;
+        cfg.steady_mesh = self.steady_mesh;
         cfg.quiet = self.quiet;
         cfg.plots = !self.no_plots;
         Ok(cfg)

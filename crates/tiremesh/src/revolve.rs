@@ -42,11 +42,32 @@ pub fn section_angles(
     let d_fine = arc / n_fine as f64;
     let n_coarse = n - n_fine;
     let rest = TAU - arc;
-    if rest / n_coarse as f64 <= d_fine {
-        // Coarse region too short to be coarser: fall back to uniform.
+    let Some(coarse) = coarse_sizes(d_fine, n_coarse, rest) else {
         return uniform();
+    };
+    let mut angles = Vec::with_capacity(n);
+    for k in 0..n_fine / 2 {
+        angles.push(d_fine * k as f64);
     }
-    // Coarse sizes d_fine q^min(m+1, n_c-m), m = 0..n_c-1; solve sum = rest for q > 1.
+    let mut t = arc / 2.0;
+    for d in coarse {
+        angles.push(t);
+        t += d;
+    }
+    for k in 0..n_fine / 2 {
+        angles.push(TAU - arc / 2.0 + d_fine * k as f64);
+    }
+    angles
+}
+
+/// Sizes of `n_coarse` segments filling `rest` (rad) next to segments of `d_fine`:
+/// d_fine q^min(m+1, n_coarse-m), m = 0..n_coarse-1, growing geometrically from both ends of
+/// the stretch towards its middle, q > 1 solved so that they sum to `rest`. `None` when the
+/// stretch is too short for segments coarser than the fine ones.
+fn coarse_sizes(d_fine: f64, n_coarse: usize, rest: f64) -> Option<Vec<f64>> {
+    if n_coarse == 0 || rest / n_coarse as f64 <= d_fine {
+        return None;
+    }
     let sizes = |q: f64| -> Vec<f64> {
         (0..n_coarse)
             .map(|m| d_fine * q.powi((m + 1).min(n_coarse - m) as i32))
@@ -66,18 +87,38 @@ pub fn section_angles(
     }
     let coarse = sizes(0.5 * (lo + hi));
     let scale = rest / coarse.iter().sum::<f64>();
-    let mut angles = Vec::with_capacity(n);
-    for k in 0..n_fine / 2 {
-        angles.push(d_fine * k as f64);
+    Some(coarse.into_iter().map(|d| d * scale).collect())
+}
+
+/// Plane angles over [0, 2 pi), ascending, fine over the arc from `from` to `to` (rad,
+/// `from` < `to`, either side of theta = 0 allowed): planes at from + j d_fine up to the
+/// first at or beyond `to`, then `n_coarse` segments growing geometrically towards the
+/// middle of the rest of the turn ([`coarse_sizes`]); uniform at d_fine (rounded to fill the
+/// turn) when the rest is too short to be coarser. A transient run's mesh: the material that
+/// will pass through the contact patch while the tire turns is fine where the steady mesh
+/// had only the patch fine.
+pub fn refined_angles(from: f64, to: f64, d_fine: f64, n_coarse: usize) -> Vec<f64> {
+    let n_fine = ((to - from) / d_fine - 1e-9).ceil().max(1.0) as usize;
+    let rest = TAU - n_fine as f64 * d_fine;
+    let mut angles: Vec<f64> = match coarse_sizes(d_fine, n_coarse, rest) {
+        Some(coarse) => {
+            let mut a: Vec<f64> = (0..=n_fine).map(|j| from + j as f64 * d_fine).collect();
+            let mut t = from + n_fine as f64 * d_fine;
+            for d in &coarse[..coarse.len() - 1] {
+                t += d;
+                a.push(t);
+            }
+            a
+        }
+        None => {
+            let n = (TAU / d_fine).round().max(3.0) as usize;
+            (0..n).map(|j| from + TAU * j as f64 / n as f64).collect()
+        }
+    };
+    for a in &mut angles {
+        *a = a.rem_euclid(TAU);
     }
-    let mut t = arc / 2.0;
-    for d in coarse {
-        angles.push(t);
-        t += d * scale;
-    }
-    for k in 0..n_fine / 2 {
-        angles.push(TAU - arc / 2.0 + d_fine * k as f64);
-    }
+    angles.sort_by(f64::total_cmp);
     angles
 }
 

@@ -10,11 +10,13 @@
 //! past at -V (cos alpha, sin alpha), the rim turns at omega = (1 - kappa) V / R_e about +y
 //! (R_e the steady state's free-rolling radius), and the mesh turns with the material.
 //!
-//! Reading order: [`course`], [`start`], [`record`], [`run`] (the stage), [`output`].
+//! Reading order: [`course`], [`remesh`], [`start`], [`record`], [`run`] (the stage),
+//! [`output`].
 
 pub mod course;
 pub mod output;
 pub mod record;
+pub mod remesh;
 pub mod run;
 pub mod start;
 
@@ -50,6 +52,9 @@ pub struct Config {
     pub max_energy_error: f64,
     /// VTU frames written over the window on the texture.
     pub frames: usize,
+    /// Roll the steady state's mesh as it is (`false`: revolve it again, fine over the arc
+    /// the run turns through, [`remesh`]).
+    pub steady_mesh: bool,
     pub quiet: bool,
     pub plots: bool,
 }
@@ -72,6 +77,7 @@ impl Config {
             servo_time_s: 2.0e-3,
             max_energy_error: 0.05,
             frames: 6,
+            steady_mesh: false,
             quiet: false,
             plots: true,
         }

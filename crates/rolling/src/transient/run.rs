@@ -5,6 +5,7 @@
 use super::course::Course;
 use super::output::{self, Frames, Window};
 use super::record::{Record, Sample};
+use super::remesh;
 use super::start::{centre_history, ring_velocities};
 use super::Config;
 use crate::stage::Error;
@@ -28,10 +29,13 @@ use roadgrip_state::rolling::Rolling as RollingState;
 use roadgrip_state::summary::Summary;
 use roadgrip_state::surface::Surface;
 use roadgrip_state::tire_mesh::{sets, TireMesh};
-use roadgrip_state::{read_document, InputFile, RunOutcome};
+use roadgrip_state::{read_document, write_document, Document, InputFile, RunOutcome};
 use std::collections::HashSet;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// The run's own mesh, when it revolves the steady one again ([`remesh`]).
+pub const TRANSIENT_MESH: &str = "tire_mesh.ron";
 
 /// Samples written to `history.csv` per millisecond of simulated time.
 const SAMPLES_PER_MS: f64 = 50.0;
@@ -140,6 +144,72 @@ fn tread_all_round(tm: &TireModel, mesh: &TireMesh) -> Result<(Vec<u32>, Vec<f64
     Ok((nodes, areas))
 }
 
+/// The deformed nodes of the run's mesh and the tractions (x, y) on the tire at its tread
+/// nodes, Pa: where the explicit run starts.
+struct RunStart {
+    x: Vec<[f64; 3]>,
+    tractions: Vec<(u32, [f64; 2])>,
+}
+
+/// The run's mesh and its start: the steady state carried onto a revolve fine over the arc
+/// the run turns through (`turn_rad`; [`remesh`]), written to `out/tire_mesh.ron` and put into
+/// `inp` in place of the steady mesh; or the steady mesh as it is (`--steady-mesh`, a mesh
+/// whose fine arc already covers the run, or one that cannot be revolved again).
+fn transient_mesh(
+    cfg: &Config,
+    inp: &mut Inputs,
+    prov: &ProvenanceBuilder,
+    turn_rad: f64,
+    out: &Path,
+    say: &impl Fn(String),
+) -> Result<RunStart, Error> {
+    let st = &inp.state;
+    let steady = || RunStart {
+        x: st.deformed_nodes_m.clone(),
+        tractions: st.contact.iter().map(|c| (c.node, c.shear_pa)).collect(),
+    };
+    if cfg.steady_mesh {
+        return Ok(steady());
+    }
+    match remesh::resegment(&inp.mesh, &st.deformed_nodes_m, &st.contact, turn_rad) {
+        Ok(r) => {
+            let path = out.join(TRANSIENT_MESH);
+            let planes = r
+                .mesh
+                .mesh3d
+                .as_ref()
+                .map_or(0, |m| m.section_angles_rad.len());
+            say(format!(
+                "the run turns by {:.1} deg: the mesh revolved again with {planes} planes, fine \
+                 ({:.2} deg) from {:.1} to {:.1} deg ({})",
+                turn_rad.to_degrees(),
+                r.d_fine.to_degrees(),
+                r.fine_from.to_degrees(),
+                r.fine_to.to_degrees(),
+                path.display()
+            ));
+            r.mesh.validate(&path.display().to_string())?;
+            let doc = Document::new(r.mesh, prov.finish(RunOutcome::Completed));
+            write_document(&path, &doc)?;
+            inp.mesh = doc.payload;
+            inp.mesh_path = std::fs::canonicalize(&path).unwrap_or(path);
+            Ok(RunStart {
+                x: r.x,
+                tractions: r.tractions,
+            })
+        }
+        Err(remesh::Keep::Covered) => Ok(steady()),
+        Err(remesh::Keep::NotRevolvable(why)) => {
+            say(format!(
+                "the steady mesh is rolled as it is ({why}): its fine arc leaves the patch \
+                 before the run's {:.0} deg of roll are done",
+                turn_rad.to_degrees()
+            ));
+            Ok(steady())
+        }
+    }
+}
+
 /// Run the stage into `out`.
 pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     let wall = Instant::now();
@@ -158,7 +228,7 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         .parameter("hourglass", cfg.hourglass)
         .parameter("safety", cfg.safety)
         .parameter("servo_time_s", cfg.servo_time_s);
-    let inp = read_inputs(cfg, &mut prov)?;
+    let mut inp = read_inputs(cfg, &mut prov)?;
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-roll transient")?;
     let quiet = cfg.quiet;
     let say = |msg: String| {
@@ -166,15 +236,31 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
             eprintln!("tire-roll transient: {msg}");
         }
     };
-    let st = &inp.state;
-    let fp = &inp.footprint;
-    let op = st.result.operating.clone();
+    let op = inp.state.result.operating.clone();
     let mu = cfg.mu.unwrap_or(op.mu);
-    let r_e = st.effective_rolling_radius_m.expect("checked");
+    let r_e = inp.state.effective_rolling_radius_m.expect("checked");
     let speed = op.speed_m_s;
     let alpha = cfg.slip_angle_deg.to_radians();
     let omega = (1.0 - cfg.slip_ratio) * speed / r_e;
-    // the model as the steady run built it
+    let patch_half = inp
+        .state
+        .contact
+        .iter()
+        .filter(|c| c.pressure_pa > 0.0)
+        .map(|c| c.position_m[0].abs())
+        .fold(0.0, f64::max);
+    let course = Course::new(cfg.settle_m, cfg.length_m, patch_half, speed * alpha.cos());
+    let RunStart { x: x0, tractions } = transient_mesh(
+        cfg,
+        &mut inp,
+        &prov,
+        op.omega_rad_s.max(omega) * course.end_s(),
+        out,
+        &say,
+    )?;
+    let st = &inp.state;
+    let fp = &inp.footprint;
+    // the model of the run's mesh, with the steady run's materials
     let tm = TireModel::from_footprint(fp, &inp.mesh, &inp.mesh_path.display().to_string())?;
     let m = &tm.model;
     let rings = Streamlines::new(&m.nodes, m.solids.iter().map(|s| s.nodes()))
@@ -191,7 +277,6 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
                 .map_err(|e| Error::Input(format!("{material_context}: {e}")))?,
         );
     }
-    let x0 = st.deformed_nodes_m.clone();
     let v0 = ring_velocities(&x0, &rings, op.omega_rad_s);
     // the rim: the model's held nodes, spun from the state's rate to the run's
     let mut rim: Vec<u32> = m.fixed.iter().map(|&(d, _)| (d / 3) as u32).collect();
@@ -205,13 +290,6 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
     };
     let prescribed = vec![Prescribed::all(rim, spin)];
     let (tread, areas) = tread_all_round(&tm, &inp.mesh)?;
-    let patch_half = st
-        .contact
-        .iter()
-        .filter(|c| c.pressure_pa > 0.0)
-        .map(|c| c.position_m[0].abs())
-        .fold(0.0, f64::max);
-    let course = Course::new(cfg.settle_m, cfg.length_m, patch_half, speed * alpha.cos());
     let z_road = -st.result.loaded_radius_m;
     let road = match (&inp.surface, &cfg.surface) {
         (Some(s), Some(path)) => course.road(s, z_road, &path.display().to_string())?,
@@ -240,9 +318,9 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         .enumerate()
         .map(|(i, &n)| (n, i))
         .collect();
-    for c in &st.contact {
-        if let Some(&i) = index.get(&c.node) {
-            contact.state[i].traction_pa = [-c.shear_pa[0], -c.shear_pa[1], 0.0];
+    for (node, shear) in &tractions {
+        if let Some(&i) = index.get(node) {
+            contact.state[i].traction_pa = [-shear[0], -shear[1], 0.0];
         }
     }
     // the servo's damping: the footprint's secant vertical stiffness times the time constant
