@@ -182,7 +182,7 @@ fn transient_over_sma(dir: &Path, rolling: &Path, mesh: &Path) {
     };
     let steady_dir = rolling.parent().unwrap();
     let (steady_planes, _, _) = planes(&steady_dir.join(&steady.mesh_file));
-    let run_mesh = out.join("tire_mesh.ron");
+    let run_mesh = out.join("transient_mesh.ron");
     let (run_planes, run_nodes, run_cells) = planes(&run_mesh);
     assert!(
         run_planes > steady_planes,

@@ -564,9 +564,10 @@ fn tire_roll(call: &StageCall) -> StageResult {
     roadgrip_rolling::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }
 
-/// Texture the chain's transient run crosses, m: long enough for the patch's centre to cross
-/// a stretch of the mix, short enough for the mesh's refined arc (docs/transient.md).
-const TRANSIENT_LENGTH_M: f64 = 0.06;
+/// Texture the chain's transient run crosses, m: the window with the whole patch on the mix
+/// is this length less nothing (the patch's centre crosses it), 5 ms at 70 km/h, and the run's
+/// mesh grows with the arc the tire turns through (docs/transient.md).
+const TRANSIENT_LENGTH_M: f64 = 0.1;
 
 /// Stage 3c: the steady state at the scenario's slip rolled over the scenario's mix.
 fn tire_roll_transient(call: &StageCall) -> StageResult {

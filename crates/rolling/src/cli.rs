@@ -73,7 +73,8 @@ pub struct TransientArgs {
     #[arg(long, default_value_t = 6)]
     pub frames: usize,
     /// Roll the steady state's own mesh instead of one revolved again fine over the arc the
-    /// run turns through (its fine arc then leaves the patch after about 25 deg of roll).
+    /// run turns through (the +-20 deg fine arc then starts to leave the +-15 deg patch after
+    /// about 5 deg of roll and has left it after about 35 deg).
     #[arg(long)]
     pub steady_mesh: bool,
     /// No progress lines on stderr.

@@ -92,9 +92,10 @@ fn coarse_sizes(d_fine: f64, n_coarse: usize, rest: f64) -> Option<Vec<f64>> {
 
 /// Plane angles over [0, 2 pi), ascending, fine over the arc from `from` to `to` (rad,
 /// `from` < `to`, either side of theta = 0 allowed): planes at from + j d_fine up to the
-/// first at or beyond `to`, then `n_coarse` segments growing geometrically towards the
-/// middle of the rest of the turn ([`coarse_sizes`]); uniform at d_fine (rounded to fill the
-/// turn) when the rest is too short to be coarser. A transient run's mesh: the material that
+/// first at or beyond `to` (n_fine segments), then `n_coarse` segments growing geometrically
+/// towards the middle of the rest of the turn (the rule of `coarse_sizes`): n_fine + n_coarse
+/// planes. Uniform at d_fine (rounded to fill the turn) when the rest is too short to be
+/// coarser. A transient run's mesh: the material that
 /// will pass through the contact patch while the tire turns is fine where the steady mesh
 /// had only the patch fine.
 pub fn refined_angles(from: f64, to: f64, d_fine: f64, n_coarse: usize) -> Vec<f64> {
@@ -117,6 +118,10 @@ pub fn refined_angles(from: f64, to: f64, d_fine: f64, n_coarse: usize) -> Vec<f
     };
     for a in &mut angles {
         *a = a.rem_euclid(TAU);
+        // a plane a rounding off theta = 0 (either side) is the plane at 0
+        if *a < 1e-12 || TAU - *a < 1e-12 {
+            *a = 0.0;
+        }
     }
     angles.sort_by(f64::total_cmp);
     angles

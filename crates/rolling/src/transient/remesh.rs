@@ -15,7 +15,8 @@
 //! rotated back to the plane theta = 0, l_k = R(-theta_k) x_k, are interpolated linearly in
 //! theta between the bracketing steady planes and turned to the new plane,
 //! x(theta) = R(theta) l(theta), R the rotation about the axle (exact for an axisymmetric
-//! state, the steady one itself on the planes the two meshes share). The contact tractions
+//! state, the steady one itself on the planes the two meshes share: every fine plane of the
+//! graded revolve is a steady one, the whole patch included). The contact tractions
 //! (x, y), road-plane vectors of the axle frame, are interpolated between the same nodes (zero
 //! where the steady node was off the road); the
 //! velocities and the rubber's history follow from the positions ([`super::start`]).
@@ -33,9 +34,11 @@ pub struct Remeshed {
     pub x: Vec<[f64; 3]>,
     /// Tangential tractions (x, y) on the tire at the new tread nodes, Pa.
     pub tractions: Vec<(u32, [f64; 2])>,
-    /// The fine arc, rad, and its spacing, rad.
+    /// Start of the fine arc, rad (negative: behind theta = 0).
     pub fine_from: f64,
+    /// End of the fine arc, rad.
     pub fine_to: f64,
+    /// Spacing of the planes over the fine arc, rad.
     pub d_fine: f64,
 }
 
@@ -49,14 +52,15 @@ pub enum Keep {
 }
 
 /// The fine arc of the planes `angles` (ascending over [0, 2 pi)): the contiguous segments
-/// around theta = 0 no wider than 1.01 times the narrowest, as (from, to, spacing), rad.
+/// around theta = 0 as wide as the one that starts at theta = 0 (to 1e-6 of it), as (from, to,
+/// spacing), rad; the spacing is the arc over its segments.
 pub fn fine_arc(angles: &[f64]) -> (f64, f64, f64) {
     let n = angles.len();
     let width = |k: usize| (angles[(k + 1) % n] - angles[k]).rem_euclid(TAU);
-    let d = (0..n).map(width).fold(f64::INFINITY, f64::min);
-    let fine = |k: usize| width(k) <= 1.01 * d;
     // the segment holding theta = 0 (the plane at 0 starts it)
     let start = angles.iter().rposition(|&t| t <= 1e-12).unwrap_or(n - 1);
+    let d0 = width(start);
+    let fine = |k: usize| (width(k) - d0).abs() <= 1e-6 * d0;
     let (mut lo, mut hi) = (start, start);
     let mut count = 1;
     while count < n && fine((lo + n - 1) % n) {
@@ -69,8 +73,8 @@ pub fn fine_arc(angles: &[f64]) -> (f64, f64, f64) {
     }
     let signed = |t: f64| if t > TAU / 2.0 { t - TAU } else { t };
     let from = signed(angles[lo]);
-    let to = from + (lo..lo + count).map(|k| width(k % n)).sum::<f64>();
-    (from, to, d)
+    let arc: f64 = (lo..lo + count).map(|k| width(k % n)).sum();
+    (from, from + arc, arc / count as f64)
 }
 
 /// Carry the steady state (`x`: deformed nodes of `mesh`; `contact`: its print) onto a
@@ -88,15 +92,15 @@ pub fn resegment(
         .ok_or_else(|| Keep::NotRevolvable("the mesh has no 3D revolve".into()))?;
     let angles = &m3.section_angles_rad;
     let (n2, k3) = (mesh.mesh2d.nodes.len(), angles.len());
-    if m3.cells.len() != k3 * mesh.mesh2d.cells.len() || m3.nodes.len() != k3 * n2 {
-        return Err(Keep::NotRevolvable(
-            "cells are cut from its revolve (lateral grooves): the planes carry the pattern".into(),
-        ));
-    }
     let (from, to, d) = fine_arc(angles);
     let needed = to + turn_rad;
     if to - from >= TAU - 1e-9 || needed <= to + 0.5 * d {
         return Err(Keep::Covered);
+    }
+    if m3.cells.len() != k3 * mesh.mesh2d.cells.len() || m3.nodes.len() != k3 * n2 {
+        return Err(Keep::NotRevolvable(
+            "cells are cut from its revolve (lateral grooves): the planes carry the pattern".into(),
+        ));
     }
     let n_fine_old = ((to - from) / d).round() as usize;
     let n_coarse = k3.saturating_sub(n_fine_old);
@@ -121,6 +125,14 @@ pub fn resegment(
             (offset / span).clamp(0.0, 1.0)
         } else {
             0.0
+        };
+        // a shared plane takes its steady node as it is
+        let w = if w < 1e-9 {
+            0.0
+        } else if w > 1.0 - 1e-9 {
+            1.0
+        } else {
+            w
         };
         (lo, hi, w)
     };
@@ -155,10 +167,14 @@ pub fn resegment(
             }
         }
     }
-    let mut new_mesh = mesh.clone();
-    new_mesh.mesh3d = Some(m3_new);
     Ok(Remeshed {
-        mesh: new_mesh,
+        mesh: TireMesh {
+            name: mesh.name.clone(),
+            regions: mesh.regions.clone(),
+            rebar: mesh.rebar.clone(),
+            mesh2d: mesh.mesh2d.clone(),
+            mesh3d: Some(m3_new),
+        },
         x: x_new,
         tractions,
         fine_from: from,
@@ -211,10 +227,18 @@ mod tests {
 
     #[test]
     fn test_the_fine_arc_of_a_graded_revolve_is_the_contact_arc() {
-        let (from, to, d) = fine_arc(&section_angles(48, 40.0, Some(16)));
-        assert!((from + 20.0 * DEG).abs() < 1e-12, "{}", from / DEG);
-        assert!((to - 20.0 * DEG).abs() < 1e-12, "{}", to / DEG);
-        assert!((d - 2.5 * DEG).abs() < 1e-12);
+        // the default PIARC revolve, and a fine one whose first coarse segment is only 1 %
+        // wider than the fine ones (3 N arc / 360 = 240 fine segments of 1/6 deg)
+        for (n, fine) in [(48, Some(16)), (720, None)] {
+            let (from, to, d) = fine_arc(&section_angles(n, 40.0, fine));
+            assert!((from + 20.0 * DEG).abs() < 1e-12, "{n}: {}", from / DEG);
+            assert!((to - 20.0 * DEG).abs() < 1e-12, "{n}: {}", to / DEG);
+            let n_fine = fine.map_or(240, |k| k as usize);
+            assert!((d - 40.0 * DEG / n_fine as f64).abs() < 1e-14, "{n}");
+        }
+        // a uniform revolve is fine all round
+        let (from, to, _) = fine_arc(&section_angles(36, 360.0, Some(36)));
+        assert!((to - from - TAU).abs() < 1e-12);
     }
 
     #[test]
@@ -235,7 +259,10 @@ mod tests {
         assert!((w.iter().sum::<f64>() - TAU).abs() < 1e-12);
         let coarse: Vec<f64> = w.iter().copied().filter(|&x| x > 1.0001 * d).collect();
         assert_eq!(coarse.len(), 32);
-        assert!(coarse.iter().all(|&x| x < 25.0 * DEG), "{coarse:?}");
+        // growing from both ends of the coarse stretch towards its middle
+        assert!(coarse[..16].windows(2).all(|p| p[1] > p[0]), "{coarse:?}");
+        assert!(coarse[16..].windows(2).all(|p| p[1] < p[0]), "{coarse:?}");
+        assert!(coarse.iter().all(|&x| x < 20.0 * DEG), "{coarse:?}");
     }
 
     #[test]

@@ -35,7 +35,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The run's own mesh, when it revolves the steady one again ([`remesh`]).
-pub const TRANSIENT_MESH: &str = "tire_mesh.ron";
+pub const TRANSIENT_MESH: &str = "transient_mesh.ron";
 
 /// Samples written to `history.csv` per millisecond of simulated time.
 const SAMPLES_PER_MS: f64 = 50.0;
@@ -152,7 +152,7 @@ struct RunStart {
 }
 
 /// The run's mesh and its start: the steady state carried onto a revolve fine over the arc
-/// the run turns through (`turn_rad`; [`remesh`]), written to `out/tire_mesh.ron` and put into
+/// the run turns through (`turn_rad`; [`remesh`]), written to `out/transient_mesh.ron` and put into
 /// `inp` in place of the steady mesh; or the steady mesh as it is (`--steady-mesh`, a mesh
 /// whose fine arc already covers the run, or one that cannot be revolved again).
 fn transient_mesh(
@@ -198,7 +198,13 @@ fn transient_mesh(
                 tractions: r.tractions,
             })
         }
-        Err(remesh::Keep::Covered) => Ok(steady()),
+        Err(remesh::Keep::Covered) => {
+            say(format!(
+                "the steady mesh's fine arc holds all the run turns through ({:.1} deg)",
+                turn_rad.to_degrees()
+            ));
+            Ok(steady())
+        }
         Err(remesh::Keep::NotRevolvable(why)) => {
             say(format!(
                 "the steady mesh is rolled as it is ({why}): its fine arc leaves the patch \
@@ -227,7 +233,8 @@ pub fn run(cfg: &Config, out: &Path) -> Result<Summary, Error> {
         .parameter("stick_stiffness_pa_m", cfg.stick_stiffness_pa_m)
         .parameter("hourglass", cfg.hourglass)
         .parameter("safety", cfg.safety)
-        .parameter("servo_time_s", cfg.servo_time_s);
+        .parameter("servo_time_s", cfg.servo_time_s)
+        .parameter("steady_mesh", cfg.steady_mesh);
     let mut inp = read_inputs(cfg, &mut prov)?;
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "tire-roll transient")?;
     let quiet = cfg.quiet;
