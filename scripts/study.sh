@@ -104,6 +104,32 @@ if [ -f "$OUT/roll/rolling.ron" ]; then
         --transient --until 2500s --stop-at 250s --out "$OUT/tire-heat-computed-transient"
 fi
 
+# --- thesis 4.4.1-4.4.2: the free-rolling tire's steady field, then the warm-up at 86 % slip on
+# the SMA (the transient's heat over texture), the sources off after 251 s, cool-down to 2551 s,
+# at PT 21 C, AT 21 C, CAT 36 C (docs/validation.md, "Warm-up at 86 % slip") ---------------
+if [ -f "$OUT/roll/rolling_free.ron" ]; then
+    "$BIN/tire-roll" steady --footprint "$OUT/static/footprint.ron" --material "$MATERIAL" \
+        --speed 70km/h --mu 1.0 --start "$OUT/roll/rolling_free.ron" \
+        --slip-ratios 0.2,0.4,0.6,0.86 --out "$OUT/roll-86" \
+        || echo "study: tire-roll steady to 86 % slip stopped; see $OUT/roll-86/rolling.ron"
+    "$BIN/tire-roll" transient --from "$OUT/roll-86/rolling.ron" \
+        --surface "$OUT/pave-SMA/surface.ron" --slip-ratio 0.86 --length 100mm \
+        --out "$OUT/roll-transient-86-SMA" \
+        || echo "study: tire-roll transient at 86 % slip stopped"
+    for point in free 86; do
+        rolling="$OUT/roll/rolling_free.ron"
+        [ "$point" = 86 ] && rolling="$OUT/roll-transient-86-SMA/rolling.ron"
+        "$BIN/dissipate" --rolling "$rolling" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
+            --out "$OUT/dissipate-$point"
+    done
+    THESIS_AIR=(--material "$MATERIAL" --ambient 21C --pavement 21C --air 36C --speed 70km/h)
+    "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
+        --source "$OUT/dissipate-free/heat_source.ron" "${THESIS_AIR[@]}" --out "$OUT/tire-heat-free"
+    "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
+        --source "$OUT/dissipate-86/heat_source.ron" "${THESIS_AIR[@]}" \
+        --transient --until 2551s --stop-at 251s --out "$OUT/tire-heat-86"
+fi
+
 # --- Stage 6: hydroplaning (hydroplane) -----------------------------------------------------
 # Empirical speeds at the PIARC inflation pressure over a 5 mm film; the dam break at two
 # resolutions (front convergence and Martin & Moyce); still water; the rigid tire

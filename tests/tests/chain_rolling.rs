@@ -236,8 +236,23 @@ fn transient_over_sma(dir: &Path, rolling: &Path, mesh: &Path) {
         &dir.join("dissipate-transient"),
     )
     .unwrap();
-    let heat: f64 = diss.get("heat_viscous").unwrap().parse().unwrap();
+    let num = |row: &str| -> f64 { diss.get(row).unwrap().parse().unwrap() };
+    let heat = num("heat_viscous");
     assert!(heat > 0.0 && heat.is_finite(), "heat_viscous {heat}");
+    // the tire turns through the patch during the window: all of the window's dashpot and
+    // friction power reaches the dissipation stage, not only that of the middle's print
+    let energy = &st.result.energy;
+    assert!(
+        (heat / energy.viscous_w - 1.0).abs() < 1e-9,
+        "heat_viscous {heat} W against the run's {} W",
+        energy.viscous_w
+    );
+    let friction = num("friction_power");
+    assert!(
+        (friction / energy.friction_w - 1.0).abs() < 1e-9,
+        "friction_power {friction} W against the run's {} W",
+        energy.friction_w
+    );
     // a run held to an energy error it cannot keep stops at once, says where, and its state
     // records the failure
     let mut strict = cfg.clone();
@@ -359,6 +374,7 @@ fn test_loop_on_a_rubber_without_temperature_dependence_settles_after_one_pass()
             pavement_c: 25.0,
             contained_air_c: Some(35.0),
             interface_mu: Some(MU),
+            rubber_c: None,
         },
     };
     let opts = LoopOptions {

@@ -139,6 +139,7 @@ fn test_chain_thermal_configuration_reads_the_tire_mesh_file() {
         pavement_c: 21.0,
         contained_air_c: Some(36.0),
         interface_mu: None,
+        rubber_c: None,
     };
     let s = chain_heat(&run, &op).unwrap();
     assert_eq!(s.get("source"), Some("prescribed"));
@@ -182,6 +183,7 @@ fn test_chain_tiremesh_preset_then_thermal() {
         pavement_c: 25.0,
         contained_air_c: None,
         interface_mu: None,
+        rubber_c: None,
     };
     chain_heat(&run, &op).unwrap();
     let t: Temperature = read_document(&run.join("tire-heat").join("temperature.ron"))

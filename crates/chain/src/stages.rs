@@ -162,7 +162,7 @@ pub const STAGES: &[Stage] = &[
                 ("slip_ratio", op.slip_ratio.to_string()),
                 ("slip_angle_deg", op.slip_angle_deg.to_string()),
                 ("interface_mu", op.interface_mu().to_string()),
-                ("ambient_c", op.ambient_c.to_string()),
+                ("rubber_c", op.rubber().to_string()),
             ])
         },
         writes: &[
@@ -530,8 +530,8 @@ fn tire_static(call: &StageCall) -> StageResult {
 /// Stage 3b: steady rolling of the tire-static footprint with prony-fit's rubber at the
 /// scenario's speed and interface friction: free rolling, then the scenario's slip ratio and
 /// slip angle (each point continued from free rolling). The rubber is at the scenario's
-/// ambient temperature (the footprint's relaxed print does not depend on temperature, so a
-/// study of temperatures shares one footprint).
+/// rubber temperature, the ambient unless set (the footprint's relaxed print does not depend on
+/// temperature, so a study of temperatures shares one footprint).
 fn tire_roll(call: &StageCall) -> StageResult {
     let op = &call.scenario.operating;
     let footprint = call
@@ -559,7 +559,7 @@ fn tire_roll(call: &StageCall) -> StageResult {
     if op.slip_angle_deg != 0.0 {
         cfg.slip_angles_deg = vec![op.slip_angle_deg];
     }
-    cfg.temperature = roadgrip_rolling::stage::RubberTemperature::Uniform(op.ambient_c);
+    cfg.temperature = roadgrip_rolling::stage::RubberTemperature::Uniform(op.rubber());
     cfg.plots = call.plots;
     roadgrip_rolling::stage::run(&cfg, &call.dir).map_err(|e| e.to_string())
 }

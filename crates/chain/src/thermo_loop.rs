@@ -541,6 +541,14 @@ pub fn run_loop(
         ));
     }
     let (scenario, input) = crate::run::load_scenario(scenario_path)?;
+    if let Some(t) = scenario.operating.rubber_c {
+        return Err(roadgrip_state::StateError::invalid(
+            scenario_path.map_or("the default scenario".into(), |p| p.display().to_string()),
+            "operating.rubber_c",
+            format!("is {t} C, but the loop finds the rubber's temperature itself (pass 1 at the footprint's); remove it"),
+        )
+        .into());
+    }
     let _lock = roadgrip_state::lock::OutputLock::acquire(out, "roadgrip loop")?;
     let mut prov = ProvenanceBuilder::new("roadgrip loop", env!("CARGO_PKG_VERSION"));
     prov.input(input)
@@ -683,4 +691,30 @@ pub fn run_loop(
         return Err(stage_error("loop", message));
     }
     Ok(result)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn test_a_scenario_that_sets_the_rubber_temperature_is_refused_before_any_work() {
+        let dir = std::env::temp_dir().join(format!("roadgrip-loop-rubber-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let default = include_str!("../../../data/scenarios/free-rolling.ron");
+        let text = default.replace(
+            "contained_air_c: Some(35.0),",
+            "contained_air_c: Some(35.0),\n        rubber_c: Some(40.0),",
+        );
+        assert_ne!(text, default);
+        let path = dir.join("warm.ron");
+        std::fs::write(&path, text).unwrap();
+        let out = dir.join("out");
+        let e = run_loop(Some(&path), &out, &LoopOptions::default())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("warm.ron") && e.contains("rubber_c"), "{e}");
+        assert!(!out.exists(), "nothing written before the refusal");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }

@@ -39,6 +39,7 @@ fn the_shipped_studies_plan() {
         ("quick.ron", 8),
         ("thermal-pt-at.ron", 100),
         ("footprint-temperatures.ron", 20),
+        ("band-temperature.ron", 100),
     ] {
         let p = Plan::load(&studies_dir().join(name)).unwrap();
         assert_eq!(p.cases.len(), cases, "{name}");

@@ -35,6 +35,11 @@ pub struct Operating {
     /// the friction, thesis eq. 4.21); `None` means [`DEFAULT_INTERFACE_MU`].
     #[serde(default)]
     pub interface_mu: Option<f64>,
+    /// Temperature of the tread rubber in the rolling stages (the Prony times shifted by its
+    /// WLF), degC; `None` means the ambient (a tire that has stood in the air). A thermal
+    /// study of one rolling state sets it, so that its cases share the rolling run.
+    #[serde(default)]
+    pub rubber_c: Option<f64>,
 }
 
 impl StateKind for Operating {
@@ -50,6 +55,11 @@ impl Operating {
     pub fn contained_air(&self) -> f64 {
         self.contained_air_c
             .unwrap_or(self.ambient_c + CONTAINED_AIR_RISE_K)
+    }
+
+    /// The temperature of the tread rubber in the rolling stages, degC.
+    pub fn rubber(&self) -> f64 {
+        self.rubber_c.unwrap_or(self.ambient_c)
     }
 
     /// The interface friction coefficient, -.
@@ -101,6 +111,7 @@ impl Operating {
             ("ambient_c", self.ambient_c),
             ("pavement_c", self.pavement_c),
             ("contained_air_c", self.contained_air()),
+            ("rubber_c", self.rubber()),
         ] {
             if !(t > -273.15 && t <= t_max) {
                 return bad(
@@ -167,12 +178,24 @@ mod tests {
             pavement_c: 25.0,
             contained_air_c: None,
             interface_mu: None,
+            rubber_c: None,
         }
     }
 
     #[test]
     fn contained_air_defaults_to_ambient_plus_15() {
         assert_eq!(default_case().contained_air(), 35.0);
+    }
+
+    #[test]
+    fn test_rubber_defaults_to_the_ambient_and_is_refused_below_absolute_zero() {
+        let mut o = default_case();
+        assert_eq!(o.rubber(), 20.0);
+        o.rubber_c = Some(45.0);
+        assert_eq!(o.rubber(), 45.0);
+        o.rubber_c = Some(-300.0);
+        let e = o.validate("s.ron").unwrap_err().to_string();
+        assert!(e.contains("s.ron") && e.contains("rubber_c"), "{e}");
     }
 
     #[test]

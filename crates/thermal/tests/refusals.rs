@@ -170,6 +170,7 @@ fn test_operating_file_below_absolute_zero_names_the_file_field_not_a_flag() {
         pavement_c: 25.0,
         contained_air_c: Some(35.0),
         interface_mu: None,
+        rubber_c: None,
     };
     let prov = ProvenanceBuilder::new("test", "0").finish(RunOutcome::Completed);
     write_document(&p, &Document::new(op, prov)).unwrap();

@@ -75,10 +75,10 @@ impl Window {
         let t = ex.energy_t;
         let c = ex.parts.contact.as_ref().expect("the tire has a road");
         if self.entered.is_none() && t >= self.planned_s[0] {
+            // the snapshot holds this step's friction: the nodes' sums start after it
             self.entered = Some(Self::snapshot(ex));
             self.node_friction_j = vec![0.0; c.nodes.len()];
-        }
-        if self.entered.is_some() && self.left.is_none() {
+        } else if self.entered.is_some() && self.left.is_none() {
             for (acc, st) in self.node_friction_j.iter_mut().zip(&c.state) {
                 *acc += st.dissipated_j;
             }
@@ -129,6 +129,42 @@ fn contact_nodes(ex: &Explicit<'_>) -> Vec<ContactNode> {
             }
         })
         .collect()
+}
+
+/// Give the window's mean friction power to the contact list `print` (the patch at the
+/// window's middle): `friction_w[i]` (W) is that of candidate node `nodes[i]`. The tire turns
+/// through the patch during the window, so nodes that slid on the road in it but were off the
+/// road at its middle are appended with pressure 0 at their position `x`: the list then carries
+/// the whole window's friction, which the dissipation stage spreads over the tread.
+fn window_friction(
+    print: &mut Vec<ContactNode>,
+    nodes: &[u32],
+    friction_w: &[f64],
+    x: &[[f64; 3]],
+) {
+    let mut index: std::collections::HashMap<u32, usize> = print
+        .iter()
+        .enumerate()
+        .map(|(k, cn)| (cn.node, k))
+        .collect();
+    for (&n, &w) in nodes.iter().zip(friction_w) {
+        match index.get(&n) {
+            Some(&k) => print[k].friction_power_w = w,
+            None if w != 0.0 => {
+                index.insert(n, print.len());
+                print.push(ContactNode {
+                    node: n,
+                    position_m: x[n as usize],
+                    pressure_pa: 0.0,
+                    shear_pa: [0.0; 2],
+                    slip_velocity_m_s: [0.0; 2],
+                    sticking: false,
+                    friction_power_w: w,
+                });
+            }
+            None => {}
+        }
+    }
 }
 
 /// The VTU frames over the window.
@@ -292,15 +328,8 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
         .map(|e| e / duration)
         .collect();
     let mut contact = run.window.middle.clone().unwrap_or_default();
-    // the friction power per node of the window on the nodes of the middle's print
     if let Some(c) = &ex.parts.contact {
-        let index: std::collections::HashMap<u32, usize> =
-            c.nodes.iter().enumerate().map(|(i, &n)| (n, i)).collect();
-        for cn in &mut contact {
-            if let Some(&i) = index.get(&cn.node) {
-                cn.friction_power_w = friction_per_node.get(i).copied().unwrap_or(0.0);
-            }
-        }
+        window_friction(&mut contact, &c.nodes, &friction_per_node, &ex.x);
     }
     let (rings, section) = (run.rings, run.section);
     let ring_losses = (0..rings.n_element_rings())
@@ -403,8 +432,9 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
              part on the inclined texture (hysteretic) and the tangential tractions' \
              (interface); the wheel load held by a servo on the road's height (time constant \
              {} s); energy per revolution = the window's viscous dissipation rate x {t_rev:.5} s; \
-             contact: the print at the middle of the window with each node's friction power \
-             over the window",
+             contact: the print at the middle of the window, then (pressure 0) the nodes that \
+             slid on the road in the window but were off it at the middle, each with its mean \
+             friction power over the window",
             surface_name, run.cfg.servo_time_s
         ),
         transient: Some(transient.clone()),
