@@ -116,18 +116,23 @@ if [ -f "$OUT/roll/rolling_free.ron" ]; then
         --surface "$OUT/pave-SMA/surface.ron" --slip-ratio 0.86 --length 100mm \
         --out "$OUT/roll-transient-86-SMA" \
         || echo "study: tire-roll transient at 86 % slip stopped"
-    for point in free 86; do
-        rolling="$OUT/roll/rolling_free.ron"
-        [ "$point" = 86 ] && rolling="$OUT/roll-transient-86-SMA/rolling.ron"
-        "$BIN/dissipate" --rolling "$rolling" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
-            --out "$OUT/dissipate-$point"
-    done
+    cargo build --release -q --bin dissipate
     THESIS_AIR=(--material "$MATERIAL" --ambient 21C --pavement 21C --air 36C --speed 70km/h)
-    "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
-        --source "$OUT/dissipate-free/heat_source.ron" "${THESIS_AIR[@]}" --out "$OUT/tire-heat-free"
-    "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
-        --source "$OUT/dissipate-86/heat_source.ron" "${THESIS_AIR[@]}" \
-        --transient --until 2551s --stop-at 251s --out "$OUT/tire-heat-86"
+    if "$BIN/dissipate" --rolling "$OUT/roll/rolling_free.ron" \
+        --mesh "$OUT/tire-piarc/tire_mesh.ron" --out "$OUT/dissipate-free"; then
+        "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
+            --source "$OUT/dissipate-free/heat_source.ron" "${THESIS_AIR[@]}" \
+            --out "$OUT/tire-heat-free"
+    fi
+    # a transient that stopped leaves a state dissipate refuses: the study goes on
+    if "$BIN/dissipate" --rolling "$OUT/roll-transient-86-SMA/rolling.ron" \
+        --mesh "$OUT/tire-piarc/tire_mesh.ron" --out "$OUT/dissipate-86"; then
+        "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" \
+            --source "$OUT/dissipate-86/heat_source.ron" "${THESIS_AIR[@]}" \
+            --transient --until 2551s --stop-at 251s --out "$OUT/tire-heat-86"
+    else
+        echo "study: no heat of the 86 % slip transient; see $OUT/roll-transient-86-SMA/rolling.ron"
+    fi
 fi
 
 # --- Stage 6: hydroplaning (hydroplane) -----------------------------------------------------

@@ -14,7 +14,8 @@
 //! `runs/bt/band_temperature.csv`, `band_temperature.png` and `.svg`, and prints the RMS
 //! difference and the fitted coefficients.
 
-use nalgebra::{DMatrix, DVector};
+use roadgrip_chain::study::regression::ols;
+use roadgrip_chain::summary_file::split;
 use roadgrip_plot::{Chart, Series};
 use std::path::{Path, PathBuf};
 
@@ -34,55 +35,55 @@ fn sigmoid(c: &[f64; 4], t: f64) -> f64 {
     regressors(t).iter().zip(c).map(|(r, c)| r * c).sum()
 }
 
-/// Least-squares (a, b, c, d) of eq. 4.42 through the points (T, TT) and the R^2 of the fit.
+/// Least-squares (a, b, c, d) of eq. 4.42 through the points (T, TT) and the R^2 of the fit
+/// (the regressors hold a constant, e^(-kT) + (1 - e^(-kT)) = 1, so R^2 is about the mean).
 fn fit(points: &[(f64, f64)]) -> Result<([f64; 4], f64), String> {
-    let x = DMatrix::from_fn(points.len(), 4, |i, j| regressors(points[i].0)[j]);
-    let y = DVector::from_iterator(points.len(), points.iter().map(|p| p.1));
-    let c = x
-        .clone()
-        .svd(true, true)
-        .solve(&y, 1e-12)
-        .map_err(|e| format!("the least-squares fit failed: {e}"))?;
-    let c = [c[0], c[1], c[2], c[3]];
-    let mean = y.mean();
-    let total: f64 = y.iter().map(|v| (v - mean).powi(2)).sum();
-    let residual: f64 = points
-        .iter()
-        .map(|p| (p.1 - sigmoid(&c, p.0)).powi(2))
-        .sum();
-    Ok((c, 1.0 - residual / total))
+    let rows: Vec<Vec<f64>> = points.iter().map(|p| regressors(p.0).to_vec()).collect();
+    let y: Vec<f64> = points.iter().map(|p| p.1).collect();
+    let f = ols(&rows, &y, true)?;
+    let c = &f.coefficients;
+    Ok(([c[0], c[1], c[2], c[3]], f.r2))
 }
 
 /// The (PT + AT, tire band temperature) points of the completed cases of `results.csv`.
 fn read_points(path: &Path) -> Result<Vec<(f64, f64)>, String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
     let mut lines = text.lines();
-    let header: Vec<&str> = lines
-        .next()
-        .ok_or_else(|| format!("{}: empty", path.display()))?
-        .split(',')
-        .collect();
-    let column = |name: &str| {
-        header.iter().position(|h| *h == name).ok_or_else(|| {
-            format!(
-                "{}: no column `{name}` (a study over ambient_c and pavement_c collecting tire-heat.avg_TREAD)",
-                path.display()
-            )
-        })
-    };
-    let (at, pt, tt) = (
-        column("ambient_c")?,
-        column("pavement_c")?,
-        column("avg_TREAD")?,
+    let header = split(
+        lines
+            .next()
+            .ok_or_else(|| format!("{}: empty", path.display()))?,
     );
+    let column = |names: &[&str]| {
+        header
+            .iter()
+            .position(|h| names.contains(&h.as_str()))
+            .ok_or_else(|| {
+                format!(
+                    "{}: no column `{}` (a study over ambient_c and pavement_c collecting tire-heat.avg_TREAD)",
+                    path.display(),
+                    names[0]
+                )
+            })
+    };
+    let at = column(&["ambient_c", "operating.ambient_c"])?;
+    let pt = column(&["pavement_c", "operating.pavement_c"])?;
+    let tt = column(&["avg_TREAD"])?;
+    let outcome = column(&["outcome"])?;
     let mut points = vec![];
     for (row, line) in lines.enumerate() {
-        let cells: Vec<&str> = line.split(',').collect();
-        let num = |i: usize| cells.get(i).and_then(|v| v.parse::<f64>().ok());
-        match (num(at), num(pt), num(tt)) {
-            (Some(a), Some(p), Some(t)) => points.push((a + p, t)),
+        let cells = split(line);
+        let num = |i: usize| {
+            cells
+                .get(i)
+                .and_then(|v| v.parse::<f64>().ok())
+                .filter(|v| v.is_finite())
+        };
+        let completed = cells.get(outcome).is_some_and(|o| o == "completed");
+        match (completed, num(at), num(pt), num(tt)) {
+            (true, Some(a), Some(p), Some(t)) => points.push((a + p, t)),
             _ => eprintln!(
-                "band_temperature: {} row {}: no tire band temperature (the case did not complete), left out",
+                "band_temperature: {} row {}: the case did not complete with a tire band temperature, left out",
                 path.display(),
                 row + 2
             ),
@@ -105,6 +106,7 @@ fn main() -> Result<(), String> {
             .ok_or("usage: band_temperature SWEEP_DIR (the --out of roadgrip sweep)")?,
     );
     let points = read_points(&dir.join("results.csv"))?;
+    println!("cases: {}", points.len());
     let rms = (points
         .iter()
         .map(|p| (p.1 - sigmoid(&THESIS, p.0)).powi(2))
@@ -141,7 +143,7 @@ fn main() -> Result<(), String> {
         "PT + AT (C)",
         "tire band temperature (C)",
     )
-    .with(Series::points("roadgrip grid", points.clone()))
+    .with(Series::points("roadgrip grid", points))
     .with(Series::line("thesis eq. 4.42", curve(&THESIS)))
     .with(Series::line(
         "eq. 4.42 form fitted to the grid",
@@ -149,7 +151,6 @@ fn main() -> Result<(), String> {
     ))
     .write(&dir.join("band_temperature"))
     .map_err(|e| e.to_string())?;
-    println!("cases: {}", points.len());
     println!("RMS difference from eq. 4.42: {rms:.2} K");
     println!(
         "fitted: a = {:.4}, b = {:.3}, c = {:.4}, d = {:.3} (thesis -0.413, 10.057, 0.118, 26.249), R^2 = {r2:.4}",

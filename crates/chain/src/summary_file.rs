@@ -46,7 +46,7 @@ pub fn read(path: &Path) -> Result<Summary, StateError> {
 }
 
 /// Split one CSV line, undoing the quoting of `roadgrip_state::summary::csv_field`.
-fn split(line: &str) -> Vec<String> {
+pub fn split(line: &str) -> Vec<String> {
     let mut cells = vec![String::new()];
     let mut quoted = false;
     let mut chars = line.chars().peekable();

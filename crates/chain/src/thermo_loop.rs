@@ -543,7 +543,10 @@ pub fn run_loop(
     let (scenario, input) = crate::run::load_scenario(scenario_path)?;
     if let Some(t) = scenario.operating.rubber_c {
         return Err(roadgrip_state::StateError::invalid(
-            scenario_path.map_or("the default scenario".into(), |p| p.display().to_string()),
+            scenario_path
+                .expect("the embedded scenario leaves rubber_c unset")
+                .display()
+                .to_string(),
             "operating.rubber_c",
             format!("is {t} C, but the loop finds the rubber's temperature itself (pass 1 at the footprint's); remove it"),
         )

@@ -169,8 +169,9 @@ pub struct Rolling {
     /// Per ring of elements (cross-section cell), the loss and the strain cycle.
     pub rings: Vec<RingLoss>,
     /// The contact print (a transient state's at the middle of its window, followed, with
-    /// pressure 0, by the nodes that slid on the road during the window but were off it at the
-    /// middle): each node with its friction power, which sum to the point's friction power.
+    /// pressure 0 and at their positions at the end of the run, by the nodes that dissipated
+    /// friction during the window but were off the road at its middle): each node with its
+    /// friction power, which sum to the point's friction power.
     pub contact: Vec<ContactNode>,
     /// Deformed node positions in the axle frame (same numbering as the mesh), m. The material
     /// velocity follows as omega dx/dphi along the rings; the viscoelastic history is a

@@ -132,17 +132,18 @@ fn contact_nodes(ex: &Explicit<'_>) -> Vec<ContactNode> {
 }
 
 /// Give the window's mean friction power to the contact list `print` (the patch at the
-/// window's middle): `friction_w[i]` (W) is that of candidate node `nodes[i]`. The tire turns
-/// through the patch during the window, so nodes that slid on the road in it but were off the
-/// road at its middle are appended with pressure 0 at their position `x`: the list then carries
-/// the whole window's friction, which the dissipation stage spreads over the tread.
+/// window's middle): `friction_w[i]` (W) is that of candidate node `nodes[i]` (each node once).
+/// The tire turns through the patch during the window, so nodes that dissipated friction in it
+/// but were off the road at its middle are appended with pressure 0, at their position `x` at
+/// the end of the run: the list then carries the whole window's friction, which the
+/// dissipation stage spreads over the tread.
 fn window_friction(
     print: &mut Vec<ContactNode>,
     nodes: &[u32],
     friction_w: &[f64],
     x: &[[f64; 3]],
 ) {
-    let mut index: std::collections::HashMap<u32, usize> = print
+    let index: std::collections::HashMap<u32, usize> = print
         .iter()
         .enumerate()
         .map(|(k, cn)| (cn.node, k))
@@ -150,18 +151,15 @@ fn window_friction(
     for (&n, &w) in nodes.iter().zip(friction_w) {
         match index.get(&n) {
             Some(&k) => print[k].friction_power_w = w,
-            None if w != 0.0 => {
-                index.insert(n, print.len());
-                print.push(ContactNode {
-                    node: n,
-                    position_m: x[n as usize],
-                    pressure_pa: 0.0,
-                    shear_pa: [0.0; 2],
-                    slip_velocity_m_s: [0.0; 2],
-                    sticking: false,
-                    friction_power_w: w,
-                });
-            }
+            None if w != 0.0 => print.push(ContactNode {
+                node: n,
+                position_m: x[n as usize],
+                pressure_pa: 0.0,
+                shear_pa: [0.0; 2],
+                slip_velocity_m_s: [0.0; 2],
+                sticking: false,
+                friction_power_w: w,
+            }),
             None => {}
         }
     }
@@ -328,7 +326,7 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
         .map(|e| e / duration)
         .collect();
     let mut contact = run.window.middle.clone().unwrap_or_default();
-    if let Some(c) = &ex.parts.contact {
+    if let (Some(c), Some(_)) = (&ex.parts.contact, &span) {
         window_friction(&mut contact, &c.nodes, &friction_per_node, &ex.x);
     }
     let (rings, section) = (run.rings, run.section);
@@ -432,9 +430,10 @@ pub fn write_all(out: &Path, run: &Run<'_>, provenance: Provenance) -> Result<Su
              part on the inclined texture (hysteretic) and the tangential tractions' \
              (interface); the wheel load held by a servo on the road's height (time constant \
              {} s); energy per revolution = the window's viscous dissipation rate x {t_rev:.5} s; \
-             contact: the print at the middle of the window, then (pressure 0) the nodes that \
-             slid on the road in the window but were off it at the middle, each with its mean \
-             friction power over the window",
+             contact: the print at the middle of the window, then (pressure 0, at their \
+             positions at the end of the run) the nodes that dissipated friction in the window \
+             but were off the road at its middle, each with its mean friction power over the \
+             window",
             surface_name, run.cfg.servo_time_s
         ),
         transient: Some(transient.clone()),
@@ -568,4 +567,39 @@ fn plots(out: &Path, run: &Run<'_>) -> Result<(), StateError> {
     .write(&out.join("energy"))
     .map_err(plot_err)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn touching(node: u32) -> ContactNode {
+        ContactNode {
+            node,
+            position_m: [0.0, 0.0, -0.3],
+            pressure_pa: 2e5,
+            shear_pa: [1e5, 0.0],
+            slip_velocity_m_s: [-1.0, 0.0],
+            sticking: false,
+            friction_power_w: 0.0,
+        }
+    }
+
+    #[test]
+    fn test_the_window_friction_of_nodes_off_the_road_at_the_middle_is_kept() {
+        let mut print = vec![touching(1), touching(2)];
+        let x: Vec<[f64; 3]> = (0..5).map(|i| [i as f64, 0.0, 0.0]).collect();
+        window_friction(&mut print, &[1, 2, 3, 4], &[5.0, 6.0, 7.0, 0.0], &x);
+        let nodes: Vec<u32> = print.iter().map(|c| c.node).collect();
+        assert_eq!(nodes, [1, 2, 3], "node 4 dissipated nothing");
+        assert_eq!(print[0].friction_power_w, 5.0);
+        assert_eq!(print[1].friction_power_w, 6.0);
+        let added = &print[2];
+        assert_eq!(
+            (added.pressure_pa, added.friction_power_w, added.position_m),
+            (0.0, 7.0, [3.0, 0.0, 0.0])
+        );
+        let total: f64 = print.iter().map(|c| c.friction_power_w).sum();
+        assert_eq!(total, 18.0, "all of the window's friction");
+    }
 }
