@@ -135,6 +135,24 @@ if [ -f "$OUT/roll/rolling_free.ron" ]; then
     fi
 fi
 
+# --- cornering trends (thesis 5.5): the coarse PIARC mesh on the smooth road at 45 km/h, slip
+# angles from free rolling, against load, pressure and speed (docs/validation.md) ------------
+corner() { # name pressure load speed last-angle
+    [ -f "$OUT/corner-fp-$2-$3/footprint.ron" ] || "$BIN/tire-static" --preset piarc-165r15 \
+        --pressure "$2" --loads "$3" --segments 24 --element-size 16mm --material "$MATERIAL" \
+        --out "$OUT/corner-fp-$2-$3"
+    "$BIN/tire-roll" steady --footprint "$OUT/corner-fp-$2-$3/footprint.ron" --material "$MATERIAL" \
+        --speed "$4" --mu 1.0 --slip-angles "0,1,...,$5deg" --out "$OUT/corner-$1" \
+        || echo "study: cornering $1 stopped; see $OUT/corner-$1/rolling.ron"
+}
+corner base 200kPa 4000N 45km/h 10
+for load in 1500N 3000N 4500N; do corner "load-$load" 200kPa "$load" 45km/h 5; done
+for p in 110kPa 350kPa; do corner "pressure-$p" "$p" 4000N 45km/h 5; done
+for v in 25km/h 75km/h; do corner "speed-$v" 200kPa 4000N "$v" 5; done
+cargo run --release -q -p roadgrip-chain --example cornering_trends -- "$OUT/cornering-load" 5 \
+    "1.5 kN=$OUT/corner-load-1500N" "3 kN=$OUT/corner-load-3000N" "4 kN=$OUT/corner-base" \
+    "4.5 kN=$OUT/corner-load-4500N" || echo "study: a cornering run is missing"
+
 # --- Stage 6: hydroplaning (hydroplane) -----------------------------------------------------
 # Empirical speeds at the PIARC inflation pressure over a 5 mm film; the dam break at two
 # resolutions (front convergence and Martin & Moyce); still water; the rigid tire
