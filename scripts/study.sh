@@ -74,7 +74,7 @@ grep -h "volume_rubber" "$OUT"/tire-*/summary.csv
 
 # --- tire-heat (stage 5): steady temperature at 70 km/h, then warm-up (250 s) and cool-down
 # to 2500 s (thesis 4.4.1-4.4.2), on the PIARC 165R15 section. Prescribed region sources
-# (W/m^3) until the dissipation stage exists; the tread rubber from prony-fit.
+# (W/m^3), the thermal stage alone; the tread rubber from prony-fit (computed sources below).
 cargo build --release -q --bin tire-heat
 HEAT_SOURCES="TREAD=60000,SHOULDER=60000,BELT=40000,BELT_EDGE=60000,SIDEWALL=20000,APEX=30000,BEAD=10000,LINER=10000"
 "$BIN/tire-heat" --mesh "$OUT/tire-piarc/tire_mesh.ron" --region-source "$HEAT_SOURCES" \
@@ -187,5 +187,15 @@ for p in 110 170 260; do
     --water-depth 7mm --speeds "$((nasa * 3 / 4)),$((nasa * 9 / 10)),${nasa}km/h" --cell 4mm \
     --max-iterations 6 --tolerance 0.03 --quiet --out "$OUT/hydro-tire-e524-$p" \
     || echo "study: hydroplane tire on the E524 at $p kPa stopped"
+done
+# the trends with the water depth and the slip ratio on the E524 at 200 kPa (thesis 7.3)
+"$BIN/tire-static" --preset astm-e524 --pressure 200kPa --loads 4800N --segments 24 \
+  --element-size 16mm --quiet --out "$OUT/static-e524-200"
+for trend in "5mm 0" "7mm 0" "10mm 0" "7mm 0.2"; do
+  set -- $trend
+  "$BIN/hydroplane" tire --footprint "$OUT/static-e524-200/footprint.ron" --material "$MATERIAL" \
+    --water-depth "$1" --speeds 60,70,80km/h --slip-ratio "$2" --cell 4mm --max-iterations 6 \
+    --tolerance 0.03 --quiet --out "$OUT/hydro-tire-e524-200-$1-slip$2" \
+    || echo "study: hydroplane tire on the E524 ($1 of water, slip $2) stopped"
 done
 echo "study: hydro results in $OUT/hydro-*"

@@ -71,9 +71,7 @@ fn main() -> Result<(), String> {
         }
         chart = chart.with(Series::line(label, points));
     }
-    chart
-        .write(Path::new(stem))
-        .map_err(|e| e.to_string())?;
+    chart.write(Path::new(stem)).map_err(|e| e.to_string())?;
     println!("written: {stem}.png, {stem}.svg");
     Ok(())
 }
