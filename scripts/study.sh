@@ -179,7 +179,7 @@ done
   --water-depth 7mm --speeds 50,60,70km/h --slip-ratio 1 --cell 4mm --quiet \
   --out "$OUT/hydro-tire-locked" || echo "study: hydroplane tire (locked) stopped"
 cargo build --release -q -p tire-static
-for p in 110 170 260; do
+for p in 110 140 170 230 260; do
   "$BIN/tire-static" --preset astm-e524 --pressure ${p}kPa --loads 4800N --segments 24 \
     --element-size 16mm --quiet --out "$OUT/static-e524-$p"
   nasa=$(awk -v p="$p" 'BEGIN { printf "%.0f", 6.36 * sqrt(p) }')
