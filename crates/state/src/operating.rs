@@ -35,9 +35,11 @@ pub struct Operating {
     /// the friction, thesis eq. 4.21); `None` means [`DEFAULT_INTERFACE_MU`].
     #[serde(default)]
     pub interface_mu: Option<f64>,
-    /// Temperature of the tread rubber in the rolling stages (the Prony times shifted by its
-    /// WLF), degC; `None` means the ambient (a tire that has stood in the air). A thermal
-    /// study of one rolling state sets it, so that its cases share the rolling run.
+    /// Temperature of the tread rubber in the rolling stages (tire-roll, and through its state
+    /// the transient and dissipate; the Prony times shifted by its WLF), degC; `None` means
+    /// the ambient (a tire that has stood in the air). A thermal study of one rolling state
+    /// sets it, so that its cases share the rolling run. The tire in the water film
+    /// (hydroplane-tire) is not a rolling stage: it keeps its footprint's temperature.
     #[serde(default)]
     pub rubber_c: Option<f64>,
 }
